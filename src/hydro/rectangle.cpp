@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "hydro/detail/matching.hpp"
@@ -17,11 +18,11 @@ using detail::LoadCase;
 using detail::LoadSolution;
 using LoadSolutions = std::array<LoadSolution, detail::load_case_count>;
 
-int default_max_modes(MatchingMethod method) { return method == MatchingMethod::galerkin ? 32 : 512; }
+int default_max_modes(MatchingMethod method) { return method == MatchingMethod::galerkin ? 64 : 512; }
 
-// Largest change between two solutions of the five load cases: forces relative to the largest body
-// integral of the same load case, radiated waves relative to themselves, diffracted waves relative to
-// the incident wave (an absolute error in R and T).
+// Largest change between two solutions of the five load cases: the body integrals (forces, added mass
+// and damping together) relative to the largest of the same load case, and the diffracted waves
+// relative to the incident wave (an absolute error in R and T).
 double change_between(const LoadSolutions& a, const LoadSolutions& b, Complex incident_amplitude) {
   double worst = 0.0;
   for (int L = 0; L < detail::load_case_count; ++L) {
@@ -32,9 +33,10 @@ double change_between(const LoadSolutions& a, const LoadSolutions& b, Complex in
     if (scale > 0.0)
       for (int i = 0; i < 3; ++i)
         worst = std::max(worst, std::abs(x.body_integral[static_cast<std::size_t>(i)] - y.body_integral[static_cast<std::size_t>(i)]) / scale);
-    const bool diffraction = L >= static_cast<int>(LoadCase::diffraction_symmetric);
-    const double wave_scale = diffraction ? std::abs(incident_amplitude) : std::abs(y.exterior[0]);
-    if (wave_scale > 0.0) worst = std::max(worst, std::abs(x.exterior[0] - y.exterior[0]) / wave_scale);
+    // The radiated waves are in the body integrals already (damping = omega Im f); the diffracted
+    // waves give R and T, compared absolutely (|R|, |T| <= 1).
+    if (L >= static_cast<int>(LoadCase::diffraction_symmetric))
+      worst = std::max(worst, std::abs(x.exterior[0] - y.exterior[0]) / std::abs(incident_amplitude));
   }
   return worst;
 }
@@ -83,7 +85,7 @@ bool SolverOptions::IsValid(std::string* why) const {
     if (why) *why = message;
     return false;
   };
-  const int cap = method == MatchingMethod::galerkin ? 64 : 1024;
+  const int cap = method == MatchingMethod::galerkin ? 96 : 1024;
   if (modes < 0 || modes > cap)
     return fail("modes [-] must be 0 (automatic) or in [1, " + std::to_string(cap) + "], got " + std::to_string(modes));
   if (!(tolerance > 0.0 && tolerance <= 0.1))
@@ -202,10 +204,16 @@ FrequencyResult RectangleSolver::Impl::solve(double omega) const {
   // Galerkin: edge functions P (outer) and exterior terms M of the inner sums.
   const int P_cap = geo.P_cap;
   const bool fixed_P = options.modes > 0, fixed_M = options.exterior_terms > 0;
-  int M = fixed_M ? options.exterior_terms : (tol >= 1e-5 ? 32 : 64);
+  // The closed-form model of the exterior sums uses the rigid-lid wavenumbers m pi/h, which the
+  // evanescent roots approach only for m >> omega^2 h/(g pi): the explicit terms must reach past that.
+  const double Kh = omega * omega * geo.h / geo.g;
+  int M = fixed_M ? options.exterior_terms
+                  : static_cast<int>(std::min(8192.0, (tol >= 1e-5 ? 32.0 : 64.0) + 2.0 * Kh / std::numbers::pi));
   double change_P = 0.0, change_M = 0.0;
   int P = fixed_P ? options.modes : std::min(4, P_cap);
-  detail::Exterior ext = detail::make_exterior(geo, omega, M, P_cap);
+  // Edge-function orders prepared in the exterior data: grown when the automatic choice needs more.
+  int P_ext = fixed_P ? P : std::min(P_cap, 16);
+  detail::Exterior ext = detail::make_exterior(geo, omega, M, P_ext);
   LoadSolutions loads;
   for (int refinement = 0;; ++refinement) {
     // Edge functions: P, P + 2, ... until two successive solutions agree to the tolerance.
@@ -219,6 +227,11 @@ FrequencyResult RectangleSolver::Impl::solve(double omega) const {
           throw NumericalError("region matching: no convergence to tolerance " + check::format_number(tol) + " within " +
                                std::to_string(P_cap) + " edge functions at omega = " + check::format_number(omega) +
                                " rad/s (last change " + check::format_number(change_P) + "); raise max_modes or the tolerance");
+        if (P + 2 > P_ext) {
+          P_ext = std::min(P_cap, 2 * P_ext);
+          ext = detail::make_exterior(geo, omega, M, P_ext);
+          previous = detail::solve_galerkin(geo, ext, P);
+        }
         LoadSolutions current = detail::solve_galerkin(geo, ext, P + 2);
         change_P = change_between(previous, current, A);
         P += 2;
@@ -229,16 +242,16 @@ FrequencyResult RectangleSolver::Impl::solve(double omega) const {
     }
     if (fixed_M) break;
     // Exterior terms: double M and accept when the results move by less than a quarter of the tolerance.
-    detail::Exterior ext2 = detail::make_exterior(geo, omega, 2 * M, P_cap);
+    detail::Exterior ext2 = detail::make_exterior(geo, omega, 2 * M, P_ext);
     LoadSolutions refined = detail::solve_galerkin(geo, ext2, P);
     change_M = change_between(loads, refined, A);
     M *= 2;
     ext = std::move(ext2);
     loads = std::move(refined);
     if (change_M <= 0.25 * tol) break;
-    if (M > 16384)
+    if (M > 65536)
       throw NumericalError("region matching: the exterior sums do not converge to tolerance " + check::format_number(tol) +
-                           " within 16384 terms at omega = " + check::format_number(omega) + " rad/s");
+                           " within 65536 terms at omega = " + check::format_number(omega) + " rad/s");
   }
   summary.converged = fixed_P || change_P <= tol;
   summary.modes = P;
@@ -347,12 +360,16 @@ FrequencyResult RectangleSolver::Impl::assemble(double omega, const detail::Exte
   require_finite(r);
 
   auto state = std::make_shared<detail::SolutionState>();
+  LoadSolutions stored = loads;
+  if (geo.method == MatchingMethod::galerkin)
+    for (int L = 0; L < detail::load_case_count; ++L)
+      detail::fill_gap_coefficients(geo, static_cast<LoadCase>(L), stored[static_cast<std::size_t>(L)]);
   state->geometry = geometry;
   state->omega = omega;
   state->k0 = k0;
   state->exterior = ext;
   state->P = P;
-  state->loads = loads;
+  state->loads = std::move(stored);
   state->reference_x = xr;
   state->reference_y = yr;
   r.state = std::move(state);

@@ -58,9 +58,9 @@ struct SolverOptions {
   int modes = 0;
   /// Relative tolerance of the automatic choice (and of the galerkin inner sums) (0, 0.1].
   double tolerance = 1e-6;
-  /// Upper limit of the automatic choice (galerkin <= 64 edge functions, classical <= 1024 gap modes);
+  /// Upper limit of the automatic choice (galerkin <= 96 edge functions, classical <= 1024 gap modes);
   /// NumericalError when the tolerance is not reached below it.
-  int max_modes = 0;  ///< 0: 32 (galerkin) or 512 (classical)
+  int max_modes = 0;  ///< 0: 64 (galerkin) or 512 (classical)
   /// Galerkin: exterior eigenmodes in the inner sums; 0 chooses them to `tolerance`.
   int exterior_terms = 0;
 

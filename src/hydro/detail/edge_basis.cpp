@@ -60,9 +60,18 @@ double bessel_i_scaled_asymptotic(double nu, double x) {
 }  // namespace
 
 double edge_beta(int p) {
-  const double magnitude = pi * std::pow(2.0, -1.0 / 6.0) *
-                           std::exp(std::lgamma(2.0 * p + 1.0 / 3.0) - std::lgamma(2.0 * p + 1.0) - std::lgamma(1.0 / 6.0));
-  return (p % 2 == 0) ? magnitude : -magnitude;
+  // Tabulated once: the transforms call it for every mode and every p.
+  static const std::array<double, 512> table = [] {
+    std::array<double, 512> t{};
+    for (int k = 0; k < static_cast<int>(t.size()); ++k) {
+      const double magnitude = pi * std::pow(2.0, -1.0 / 6.0) *
+                               std::exp(std::lgamma(2.0 * k + 1.0 / 3.0) - std::lgamma(2.0 * k + 1.0) - std::lgamma(1.0 / 6.0));
+      t[static_cast<std::size_t>(k)] = (k % 2 == 0) ? magnitude : -magnitude;
+    }
+    return t;
+  }();
+  if (p < 0 || p >= static_cast<int>(table.size())) throw InvalidArgument("edge function index out of range: " + std::to_string(p));
+  return table[static_cast<std::size_t>(p)];
 }
 
 double edge_weight_half_integral() {
@@ -74,33 +83,49 @@ double edge_weight_half_integral() {
 void bessel_j_chain(double x, int count, double* out) {
   if (count <= 0) return;
   const double nu0 = edge_order;
-  auto direct = [x](double nu) { return std::cyl_bessel_j(nu, x); };
-  out[0] = x >= 25.0 ? bessel_j_hankel(nu0, x) : direct(nu0);
+  auto first = [x](double nu) { return x >= 25.0 ? bessel_j_hankel(nu, x) : std::cyl_bessel_j(nu, x); };
+  // Orders below x: upward recurrence J_(nu+1) = (2 nu / x) J_nu - J_(nu-1) from the first two (stable).
+  const int up = std::min(count, std::max(1, static_cast<int>(std::ceil(x - nu0))));  // orders nu0 + k < x for k < up
+  out[0] = first(nu0);
   if (count == 1) return;
-  out[1] = x >= 25.0 ? bessel_j_hankel(nu0 + 1.0, x) : direct(nu0 + 1.0);
-  for (int k = 2; k < count; ++k) {
-    const double nu = nu0 + k - 1;  // order of out[k-1]
-    // Upward recurrence J_(nu+1) = (2 nu / x) J_nu - J_(nu-1) is stable while nu < x.
-    out[k] = (nu < x) ? (2.0 * nu / x) * out[k - 1] - out[k - 2] : direct(nu + 1.0);
+  if (up >= 2) {
+    out[1] = first(nu0 + 1.0);
+    for (int k = 2; k < up; ++k) out[k] = (2.0 * (nu0 + k - 1) / x) * out[k - 1] - out[k - 2];
   }
+  if (up >= count) return;
+  // Orders above x, where J is the minimal solution: Miller's downward recurrence from well above the
+  // highest order, scaled to the value at order nu0 + (up - 1) (rescaled on the way to avoid overflow).
+  const int low = up - 1;  // index with a known value
+  const int top = count + 20 + static_cast<int>(std::sqrt(40.0 * (count + x)));
+  std::vector<double> f(static_cast<std::size_t>(count), 0.0);
+  double next = 0.0, current = 1e-280;  // f_(top+1), f_top
+  for (int k = top; k > low; --k) {
+    const double previous = (2.0 * (nu0 + k) / x) * current - next;  // f_(k-1)
+    next = current;
+    current = previous;
+    if (k - 1 < count) f[static_cast<std::size_t>(k - 1)] = current;
+    if (std::abs(current) > 1e250) {
+      current *= 1e-250;
+      next *= 1e-250;
+      for (int i = std::max(k - 1, 0); i < count; ++i) f[static_cast<std::size_t>(i)] *= 1e-250;
+    }
+  }
+  const double scale = out[low] / f[static_cast<std::size_t>(low)];
+  for (int k = low + 1; k < count; ++k) out[k] = scale * f[static_cast<std::size_t>(k)];
 }
 
 void bessel_i_scaled_chain(double x, int count, double* out) {
   if (count <= 0) return;
   const double nu0 = edge_order;
   const double nu_max = nu0 + count - 1;
-  if (x < 500.0) {
-    const double scale = std::exp(-x);
-    for (int k = 0; k < count; ++k) out[k] = std::cyl_bessel_i(nu0 + k, x) * scale;
-    return;
-  }
   if (x > 8.0 * nu_max * nu_max + 200.0) {
     for (int k = 0; k < count; ++k) out[k] = bessel_i_scaled_asymptotic(nu0 + k, x);
     return;
   }
   // Ratios r_nu = I_(nu+1)/I_nu by the backward recurrence r_(nu-1) = 1/(2 nu/x + r_nu) (the
-  // continued fraction of I, stable downwards), started far above the orders needed.
-  const int top = count + 40 + static_cast<int>(x);
+  // continued fraction of I, stable downwards), started far above the orders needed, then scaled by
+  // e^(-x) I_(1/6)(x).
+  const int top = count + 40 + static_cast<int>(x + 4.0 * std::sqrt(x));
   double r = 0.0;
   std::vector<double> ratio(static_cast<std::size_t>(count), 0.0);
   for (int k = top; k >= 1; --k) {
@@ -108,7 +133,7 @@ void bessel_i_scaled_chain(double x, int count, double* out) {
     r = 1.0 / (2.0 * nu / x + r);  // now r_(nu-1)
     if (k - 1 < count) ratio[static_cast<std::size_t>(k - 1)] = r;
   }
-  out[0] = bessel_i_scaled_asymptotic(nu0, x);
+  out[0] = x < 500.0 ? std::cyl_bessel_i(nu0, x) * std::exp(-x) : bessel_i_scaled_asymptotic(nu0, x);
   for (int k = 1; k < count; ++k) out[k] = out[k - 1] * ratio[static_cast<std::size_t>(k - 1)];
 }
 

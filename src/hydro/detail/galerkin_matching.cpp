@@ -162,6 +162,15 @@ Geometry make_geometry(const Rectangle& body, const Environment& environment, co
   geo.g_qrot = gap_projections(rotation.q, c, N);
   geo.edge_moments_Pheave = edge_moments_of(heave.P_side, c, P);
   geo.edge_moments_Prot = edge_moments_of(rotation.P_side, c, P);
+  const Eigen::VectorXd* outputs[4] = {&geo.g_one, &geo.g_vrot, &geo.g_qheave, &geo.g_qrot};
+  for (int parity = 0; parity < 2; ++parity)
+    for (int f = 0; f < 4; ++f) geo.gap_w[parity][f] = geo.gap_GD[parity] * (*outputs[f]);
+  for (int L = 0; L < load_case_count; ++L) {
+    const int parity = geo.loads[static_cast<std::size_t>(L)].symmetric ? 1 : 0;
+    const Eigen::VectorXd& g = geo.g_data[static_cast<std::size_t>(L)];
+    geo.gap_rhs[static_cast<std::size_t>(L)] = geo.gap_GD[parity] * g;
+    for (int f = 0; f < 4; ++f) geo.gap_s[L][f] = (geo.gap_D[parity].array() * g.array() * outputs[f]->array()).sum();
+  }
   return geo;
 }
 
@@ -243,7 +252,6 @@ const Eigen::VectorXd* side_projection(const Exterior& ext, const LoadData& data
 
 std::array<LoadSolution, load_case_count> solve_galerkin(const Geometry& geo, const Exterior& ext, int P) {
   const int M = ext.terms();
-  const int N = geo.gap_terms;
   const double b = geo.b, c = geo.c, k0 = ext.k0;
   const Complex A = -I * geo.g / ext.omega;
   const Eigen::MatrixXcd SE = exterior_matrix(geo, ext, P);
@@ -254,24 +262,27 @@ std::array<LoadSolution, load_case_count> solve_galerkin(const Geometry& geo, co
   Eigen::VectorXcd inv_kN(M + 1);
   inv_kN[0] = I / (k0 * ext.N0);
   for (int m = 1; m <= M; ++m) inv_kN[m] = 1.0 / (ext.k[static_cast<std::size_t>(m - 1)] * ext.N[static_cast<std::size_t>(m - 1)]);
-  const Eigen::MatrixXd E = ext.E.topRows(P);
+  const auto E = ext.E.topRows(P);
 
   const LoadData& heave = geo.loads[static_cast<std::size_t>(LoadCase::heave)];
   const LoadData& rotation = geo.loads[static_cast<std::size_t>(LoadCase::rotation)];
+  using Out = Geometry::Output;
 
   for (int L = 0; L < load_case_count; ++L) {
     const LoadCase load = static_cast<LoadCase>(L);
     const LoadData& data = geo.loads[static_cast<std::size_t>(L)];
     const int parity = data.symmetric ? 1 : 0;
     const Eigen::MatrixXcd S = SE + geo.gap_matrix[parity].topLeftCorner(P, P).cast<Complex>();
-    const Eigen::MatrixXd GD = geo.gap_GD[parity].topRows(P);
-    const Eigen::VectorXd& D = geo.gap_D[parity];
     const Eigen::VectorXd& g = geo.g_data[static_cast<std::size_t>(L)];
     const Eigen::VectorXd* eV = side_projection(ext, data, load);
 
     // Right-hand side (section 4): -<W, P(b)> - sum_n G D g_n[V - q] - sum_m E e_m[V]/(kappa N) + incident.
-    Eigen::VectorXcd rhs = -(geo.edge_moments_side[L].head(P) + GD * g).cast<Complex>();
-    if (eV) rhs -= E.cast<Complex>() * (inv_kN.array() * eV->cast<Complex>().array()).matrix();
+    Eigen::VectorXcd rhs = -(geo.edge_moments_side[L].head(P) + geo.gap_rhs[static_cast<std::size_t>(L)].head(P)).cast<Complex>();
+    Eigen::VectorXcd eV_scaled;
+    if (eV) {
+      eV_scaled = (inv_kN.array() * eV->cast<Complex>().array()).matrix();
+      rhs -= E.cast<Complex>() * eV_scaled;
+    }
     Complex e_inc0{};  // int_0^h d phi_inc/dx (b, Y) Z_0 dY
     Complex inc_amp{};  // phi_inc (b, Y) = inc_amp Z_0(Y)
     if (data.incident == 1) {
@@ -297,51 +308,70 @@ std::array<LoadSolution, load_case_count> solve_galerkin(const Geometry& geo, co
       sol.gap_mean = (rhs[0] - (S.row(0) * sol.edge)(0)) / G00;
     } else {
       sol.edge = S.partialPivLu().solve(rhs);
+      // alpha_0 of the x/b mode: D_0 (sum_p u~_p G_p0 + g_0[V - q]), G_p0 = c F_p(0).
+      sol.gap_mean = geo.gap_D[0][0] * (G00 * sol.edge[0] + g[0]);
     }
     if (!sol.edge.allFinite() || !std::isfinite(std::abs(sol.gap_mean)))
       throw NumericalError("region matching: the Galerkin system is singular (non-finite solution)");
 
-    // Exterior coefficients a_m and gap coefficients alpha_n.
-    const Eigen::VectorXcd Eu = E.transpose().cast<Complex>() * sol.edge;  // sum_p u~_p E_pm
+    // Exterior coefficients a_m.
+    Eigen::VectorXcd Eu(M + 1);  // sum_p u~_p E_pm
+    Eu.real() = E.transpose() * sol.edge.real();
+    Eu.imag() = E.transpose() * sol.edge.imag();
     sol.exterior.resize(static_cast<std::size_t>(M + 1));
     for (int m = 0; m <= M; ++m) {
       Complex e = Eu[m] + (eV ? (*eV)[m] : 0.0);
       if (m == 0) e -= e_inc0;
       sol.exterior[static_cast<std::size_t>(m)] = -e * inv_kN[m];
     }
-    const Eigen::VectorXcd alpha = GD.transpose().cast<Complex>() * sol.edge + (D.array() * g.array()).matrix().cast<Complex>();
-    sol.gap.assign(alpha.data(), alpha.data() + alpha.size());
-    if (data.symmetric) sol.gap[0] = sol.gap_mean;
-    else sol.gap_mean = sol.gap[0];
-    const Eigen::Map<const Eigen::VectorXcd> gap(sol.gap.data(), N + 1);
 
-    // int_Gamma f phi_gap(b, Y) dY for an aperture function f with gap projections gf (n = 0..N).
-    auto aperture_integral = [&](const Eigen::VectorXd& gf, const Poly& f) {
-      return (gap.transpose() * gf.cast<Complex>())(0) + (f * data.P_side).integral(0.0, c);
+    // int_Gamma f phi_gap(b, Y) dY for the aperture output f: alpha_0 g_0[f] (symmetric) or the x/b mode
+    // (in gap_w / gap_s through D_0), the gap modes through the geometry-only sums, and the particular solution.
+    auto aperture_integral = [&](int f, const Eigen::VectorXd& gf, const Poly& fpoly) {
+      Complex value = (geo.gap_w[parity][f].head(P).transpose().cast<Complex>() * sol.edge)(0) + geo.gap_s[L][f] +
+                      (fpoly * data.P_side).integral(0.0, c);
+      if (data.symmetric) value += sol.gap_mean * gf[0];
+      return value;
     };
     // int over the side (x = b, c < Y < h) of f phi_out, through the full depth minus the aperture.
-    auto side_integral = [&](const Eigen::VectorXd& e_full, const Eigen::VectorXd& gf, const Poly& f_lower) {
+    auto side_integral = [&](const Eigen::VectorXd& e_full, int f, const Eigen::VectorXd& gf, const Poly& f_lower) {
       Complex full = inc_amp * e_full[0];
       for (int m = 0; m <= M; ++m) full += sol.exterior[static_cast<std::size_t>(m)] * e_full[m];
-      return full - aperture_integral(gf, f_lower);
+      return full - aperture_integral(f, gf, f_lower);
     };
     // int_0^b phi(x, -d) n_i dx by Green's identity with the particular solution P_i of mode i.
-    auto bottom_integral = [&](const LoadData& mode, const Eigen::VectorXd& g_qi, const Eigen::VectorXd& moments_Pi) {
+    auto bottom_integral = [&](const LoadData& mode, int f, const Eigen::VectorXd& g_qi, const Eigen::VectorXd& moments_Pi) {
       const Complex direct = (mode.P_bottom * data.n_bottom).integral(0.0, b);
-      const Complex gap_term = aperture_integral(g_qi, mode.q);
+      const Complex gap_term = aperture_integral(f, g_qi, mode.q);
       const Complex velocity_term = (moments_Pi.head(P).transpose().cast<Complex>() * sol.edge)(0) +
                                     (mode.P_side * data.V.lower).integral(0.0, c);
       return direct + gap_term - velocity_term;
     };
     if (data.symmetric) {
-      sol.body_integral = {0.0, 2.0 * bottom_integral(heave, geo.g_qheave, geo.edge_moments_Pheave), 0.0};
+      sol.body_integral = {0.0, 2.0 * bottom_integral(heave, Out::out_qheave, geo.g_qheave, geo.edge_moments_Pheave), 0.0};
     } else {
-      sol.body_integral = {2.0 * side_integral(ext.e_one, geo.g_one, Poly::constant(1.0)), 0.0,
-                           2.0 * side_integral(ext.e_vrot, geo.g_vrot, rotation.V.lower) +
-                               2.0 * bottom_integral(rotation, geo.g_qrot, geo.edge_moments_Prot)};
+      sol.body_integral = {2.0 * side_integral(ext.e_one, Out::out_one, geo.g_one, Poly::constant(1.0)), 0.0,
+                           2.0 * side_integral(ext.e_vrot, Out::out_vrot, geo.g_vrot, rotation.V.lower) +
+                               2.0 * bottom_integral(rotation, Out::out_qrot, geo.g_qrot, geo.edge_moments_Prot)};
     }
   }
   return out;
+}
+
+void fill_gap_coefficients(const Geometry& geo, LoadCase load, LoadSolution& sol) {
+  const LoadData& data = geo.loads[static_cast<std::size_t>(load)];
+  const int parity = data.symmetric ? 1 : 0;
+  const int P = static_cast<int>(sol.edge.size());
+  const Eigen::VectorXd& g = geo.g_data[static_cast<std::size_t>(load)];
+  // Real and imaginary parts separately: a real matrix times a complex vector.
+  const auto GD = geo.gap_GD[parity].topRows(P);
+  const Eigen::VectorXd re = GD.transpose() * sol.edge.real() + (geo.gap_D[parity].array() * g.array()).matrix();
+  const Eigen::VectorXd im = GD.transpose() * sol.edge.imag();
+  Eigen::VectorXcd alpha(re.size());
+  alpha.real() = re;
+  alpha.imag() = im;
+  sol.gap.assign(alpha.data(), alpha.data() + alpha.size());
+  sol.gap[0] = sol.gap_mean;
 }
 
 }  // namespace nami::hydro::detail

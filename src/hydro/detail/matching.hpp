@@ -56,6 +56,12 @@ struct Geometry {
   Eigen::VectorXd g_one, g_vrot, g_qheave, g_qrot;       ///< g_n of the output functions
   Eigen::VectorXd edge_moments_side[load_case_count];    ///< int_Gamma W_p P_side dY per load
   Eigen::VectorXd edge_moments_Pheave, edge_moments_Prot; ///< int_Gamma W_p P_i(b, Y) dY (bottom outputs)
+  // Geometry-only gap sums: gap_rhs[L] = sum_n G_n D_n g_n[V - q]; for an aperture output function f,
+  // gap_w[f] = sum_n G_n D_n g_n[f] (per parity) and gap_s[L][f] = sum_n D_n g_n[V - q] g_n[f].
+  enum Output { out_one = 0, out_vrot = 1, out_qheave = 2, out_qrot = 3 };
+  std::array<Eigen::VectorXd, load_case_count> gap_rhs;
+  Eigen::VectorXd gap_w[2][4];
+  double gap_s[load_case_count][4] = {};
 };
 Geometry make_geometry(const Rectangle& body, const Environment& environment, const SolverOptions& options);
 
@@ -88,8 +94,11 @@ struct SolutionState {
   [[nodiscard]] Complex incident_amplitude() const;  ///< A = -i g / omega
 };
 
-/// Galerkin matching with P edge functions and the exterior data ext (its first M terms).
+/// Galerkin matching with P edge functions and the exterior data ext (its first M terms). The gap
+/// coefficients alpha_n (n >= 1) are left empty: fill_gap_coefficients computes them when needed.
 std::array<LoadSolution, load_case_count> solve_galerkin(const Geometry& geometry, const Exterior& ext, int P);
+/// alpha_n, n = 0..gap_terms, of a Galerkin load solution.
+void fill_gap_coefficients(const Geometry& geometry, LoadCase load, LoadSolution& solution);
 /// The paper's eigenfunction matching with N gap modes and M + 1 exterior modes (ext has M terms).
 std::array<LoadSolution, load_case_count> solve_classical(const Geometry& geometry, const Exterior& ext, int N);
 
