@@ -187,7 +187,7 @@ SideSeries side_series(const SolutionState& s) {
   const detail::Geometry& geo = *s.geometry;
   SideSeries series;
   series.P = s.P;
-  series.Ms = std::max(s.exterior.terms(), 2048);
+  series.Ms = std::max(s.exterior.terms(), 2048);  // remainders fall like m^(-8/3): converged to ~1e-9 (docs)
   const int Ms = series.Ms, P = s.P;
   series.k = waves::evanescent_wavenumbers(s.omega, geo.h, Ms, geo.g);
   series.N.resize(static_cast<std::size_t>(Ms));
@@ -394,6 +394,35 @@ void check_point(const detail::Geometry& geo, double x, double y) {
 }
 
 }  // namespace
+
+namespace detail {
+
+std::vector<std::pair<Complex, Complex>> side_diffraction_velocities(const SolutionState& s, const std::vector<double>& Y) {
+  const bool galerkin = s.geometry->method == MatchingMethod::galerkin;
+  const SideSeries series = galerkin ? side_series(s) : SideSeries{};
+  std::vector<std::pair<Complex, Complex>> out;
+  out.reserve(Y.size());
+  for (double y : Y) {
+    if (galerkin)
+      out.emplace_back(galerkin_side(s, series, LoadCase::diffraction_symmetric, y, true).dphi_dy,
+                       galerkin_side(s, series, LoadCase::diffraction_antisymmetric, y, true).dphi_dy);
+    else
+      out.emplace_back(classical_side(s, LoadCase::diffraction_symmetric, y).dphi_dy,
+                       classical_side(s, LoadCase::diffraction_antisymmetric, y).dphi_dy);
+  }
+  return out;
+}
+
+std::pair<Complex, Complex> side_diffraction_potentials(const SolutionState& s, double Y) {
+  if (s.geometry->method == MatchingMethod::galerkin) {
+    const SideSeries series = side_series(s);
+    return {galerkin_side(s, series, LoadCase::diffraction_symmetric, Y, false).phi,
+            galerkin_side(s, series, LoadCase::diffraction_antisymmetric, Y, false).phi};
+  }
+  return {classical_side(s, LoadCase::diffraction_symmetric, Y).phi, classical_side(s, LoadCase::diffraction_antisymmetric, Y).phi};
+}
+
+}  // namespace detail
 
 Complex potential(const FrequencyResult& result, const Problem& problem, double x, double y) {
   const SolutionState& s = state_of(result);

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <complex>
+#include <utility>
 #include <vector>
 
 #include "hydro/detail/polynomial.hpp"
@@ -101,5 +102,11 @@ std::array<LoadSolution, load_case_count> solve_galerkin(const Geometry& geometr
 void fill_gap_coefficients(const Geometry& geometry, LoadCase load, LoadSolution& solution);
 /// The paper's eigenfunction matching with N gap modes and M + 1 exterior modes (ext has M terms).
 std::array<LoadSolution, load_case_count> solve_classical(const Geometry& geometry, const Exterior& ext, int N);
+
+/// d phi/dY of the symmetric and antisymmetric diffraction parts on the side x = b at each Y in (c, h]
+/// (galerkin: the accelerated side series; classical: its exterior series).
+std::vector<std::pair<Complex, Complex>> side_diffraction_velocities(const SolutionState& state, const std::vector<double>& Y);
+/// phi of the two diffraction parts on the side x = b at Y.
+std::pair<Complex, Complex> side_diffraction_potentials(const SolutionState& state, double Y);
 
 }  // namespace nami::hydro::detail
