@@ -14,5 +14,6 @@ struct Command {
 
 void add_spectrum_command(CLI::App& root, std::vector<Command>& commands);
 void add_report_command(CLI::App& root, std::vector<Command>& commands);
+void add_hydro_command(CLI::App& root, std::vector<Command>& commands);
 
 }  // namespace nami::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::vector<nami::cli::Command> commands;
   nami::cli::add_report_command(app, commands);
   nami::cli::add_spectrum_command(app, commands);
+  nami::cli::add_hydro_command(app, commands);
   return nami::cli::run_guarded(app, argc, argv, [&]() {
     for (const auto& command : commands)
       if (command.app->parsed()) return command.run();

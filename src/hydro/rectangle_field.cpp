@@ -23,6 +23,7 @@ constexpr double pi = std::numbers::pi;
 constexpr Complex I{0.0, 1.0};
 using detail::LoadCase;
 using detail::LoadSolution;
+using detail::SideSeries;
 using detail::SolutionState;
 
 const SolutionState& state_of(const FrequencyResult& result) {
@@ -129,22 +130,25 @@ std::vector<double> integrate_vector(const F& f, double a, double b, int n, doub
   return total;
 }
 
-// int_{-1}^{1} W_p(t) kernel(t) dt for p < P, the weight's end singularities removed by t = +-(1 - v^3)
-// and a breakpoint where the kernel is singular (t_s inside) or nearly so (t_s just outside, at t = 1).
-template <class Kernel>
-std::vector<double> edge_integrals(const Kernel& kernel, int P, double t_singular) {
-  std::vector<double> out(static_cast<std::size_t>(P), 0.0);
+// int_{-1}^{1} W_p(t) k_j(t) dt for p < P and the first nk of up to three kernels (k_j = kernels(t)[j],
+// result index j P + p), the weight's end singularities removed by t = +-(1 - v^3) and a breakpoint
+// where the kernels are singular (t_s inside) or nearly so (t_s just outside, at t = 1).
+template <class Kernels>
+std::vector<double> edge_integrals(const Kernels& kernels, int nk, int P, double t_singular) {
+  const int n = nk * P;
+  std::vector<double> out(static_cast<std::size_t>(n), 0.0);
   std::vector<double> c(static_cast<std::size_t>(P));
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // t = sign (1 - v^3)
     auto integrand = [&](double v) {
-      std::vector<double> value(static_cast<std::size_t>(P), 0.0);
+      std::vector<double> value(static_cast<std::size_t>(n), 0.0);
       const double v3 = v * v * v, t = sign * (1.0 - v3);
       if (v <= 0.0) return value;
       const double jacobian = 3.0 * v / std::cbrt(2.0 - v3);  // 3 v^2 (v^3 (2 - v^3))^(-1/3)
-      const double k = kernel(t);
+      const std::array<double, 3> k = kernels(t);
       detail::edge_polynomials(t, P, c.data());
-      for (int p = 0; p < P; ++p) value[static_cast<std::size_t>(p)] = jacobian * c[static_cast<std::size_t>(p)] * k;
+      for (int j = 0; j < nk; ++j)
+        for (int p = 0; p < P; ++p) value[static_cast<std::size_t>(j * P + p)] = jacobian * c[static_cast<std::size_t>(p)] * k[static_cast<std::size_t>(j)];
       return value;
     };
     double vs = -1.0;
@@ -153,37 +157,29 @@ std::vector<double> edge_integrals(const Kernel& kernel, int P, double t_singula
     if (vs > 0.0 && vs < 1.0) ranges = {{0.0, vs}, {vs, 1.0}};
     else ranges = {{0.0, 1.0}};
     for (const auto& [lo, hi] : ranges) {
-      // Grade towards v = 0 where a kernel singular just beyond t = 1 varies on the scale (t_s - 1)^(1/3).
       double start = lo;
       if (side == 0 && lo == 0.0 && t_singular >= 1.0) {
+        // Graded towards v = 0 where kernels singular just beyond t = 1 vary on the scale (t_s - 1)^(1/3).
         const double scale = std::cbrt(std::max(t_singular - 1.0, 1e-300));
         double a = 0.0;
         for (double edge = std::min(hi, std::max(scale, 1e-12));; edge = std::min(hi, edge * 4.0)) {
-          const auto part = integrate_vector(integrand, a, edge, P);
-          for (int p = 0; p < P; ++p) out[static_cast<std::size_t>(p)] += part[static_cast<std::size_t>(p)];
+          const auto part = integrate_vector(integrand, a, edge, n);
+          for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] += part[static_cast<std::size_t>(i)];
           a = edge;
           if (edge >= hi) break;
         }
         start = hi;
       }
       if (start < hi) {
-        const auto part = integrate_vector(integrand, start, hi, P);
-        for (int p = 0; p < P; ++p) out[static_cast<std::size_t>(p)] += part[static_cast<std::size_t>(p)];
+        const auto part = integrate_vector(integrand, start, hi, n);
+        for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] += part[static_cast<std::size_t>(i)];
       }
     }
   }
   return out;
 }
 
-// The exterior data along the line x = b for the Galerkin side formulas, for modes m = 1..Ms.
-struct SideSeries {
-  int Ms = 0, P = 0;
-  std::vector<double> k, N;           // exact evanescent wavenumbers and norms
-  Eigen::MatrixXd F, Fbar, dFbar;     // F_p(k_m c), F_p(m pi r), F_p'(m pi r): row m-1
-  Eigen::VectorXd e_one, e_vrot;      // full-depth projections of the side functions (m = 1..Ms)
-};
-
-SideSeries side_series(const SolutionState& s) {
+SideSeries make_side_series(const SolutionState& s) {
   const detail::Geometry& geo = *s.geometry;
   SideSeries series;
   series.P = s.P;
@@ -259,17 +255,24 @@ SideValue galerkin_side(const SolutionState& s, const SideSeries& series, LoadCa
   }
   const double t_s = Y / c;
   auto log_kernel = [&](double t) { return std::log(std::abs(2.0 * std::sin(0.5 * pi * (Y - c * t) / h))); };
-  const auto model_phi = edge_integrals(log_kernel, P, t_s);
-  for (int p = 0; p < P; ++p)
-    v.phi += sol.edge[p] * (remainder[static_cast<std::size_t>(p)] + (c / pi) * model_phi[static_cast<std::size_t>(p)]);
-  if (derivative) {
-    auto cot_kernel = [&](double t) { return 1.0 / std::tan(0.5 * pi * (Y - c * t) / h); };
-    auto log_linear_kernel = [&](double t) { return (Y - c * t) * log_kernel(t); };
-    const auto model0 = edge_integrals(cot_kernel, P, t_s);
-    const auto model1 = edge_integrals(log_linear_kernel, P, t_s);
+  if (!derivative) {
+    const auto model = edge_integrals([&](double t) { return std::array<double, 3>{log_kernel(t), 0.0, 0.0}; }, 1, P, t_s);
     for (int p = 0; p < P; ++p)
-      v.dphi_dy += sol.edge[p] * (dremainder[static_cast<std::size_t>(p)] + (c / (2.0 * h)) * model0[static_cast<std::size_t>(p)] +
-                                  (c * K / (pi * h)) * model1[static_cast<std::size_t>(p)]);
+      v.phi += sol.edge[p] * (remainder[static_cast<std::size_t>(p)] + (c / pi) * model[static_cast<std::size_t>(p)]);
+    return v;
+  }
+  // phi (log kernel), d phi/dY: model 0 (cotangent kernel) and the first-order dephasing model 1.
+  const auto model = edge_integrals(
+      [&](double t) {
+        const double L = log_kernel(t);
+        return std::array<double, 3>{L, 1.0 / std::tan(0.5 * pi * (Y - c * t) / h), (Y - c * t) * L};
+      },
+      3, P, t_s);
+  for (int p = 0; p < P; ++p) {
+    const auto q = static_cast<std::size_t>(p);
+    v.phi += sol.edge[p] * (remainder[q] + (c / pi) * model[q]);
+    v.dphi_dy += sol.edge[p] * (dremainder[q] + (c / (2.0 * h)) * model[static_cast<std::size_t>(P) + q] +
+                                (c * K / (pi * h)) * model[static_cast<std::size_t>(2 * P) + q]);
   }
   return v;
 }
@@ -319,7 +322,7 @@ Complex half_domain_potential(const SolutionState& s, LoadCase load, double X, d
   const double on_line = 1e-9 * h;
   if (std::abs(X - b) <= on_line) {
     // On the side (Y > c) or on the aperture below the corner: the accelerated exterior series.
-    return galerkin ? galerkin_side(s, side_series(s), load, Y, false).phi : classical_side(s, load, Y).phi;
+    return galerkin ? galerkin_side(s, s.side_series(), load, Y, false).phi : classical_side(s, load, Y).phi;
   }
   if (X > b) {
     const Complex A = s.incident_amplitude();
@@ -397,9 +400,15 @@ void check_point(const detail::Geometry& geo, double x, double y) {
 
 namespace detail {
 
+const SideSeries& SolutionState::side_series() const {
+  std::call_once(side_once_, [this] { side_ = std::make_shared<const SideSeries>(make_side_series(*this)); });
+  return *side_;
+}
+
 std::vector<std::pair<Complex, Complex>> side_diffraction_velocities(const SolutionState& s, const std::vector<double>& Y) {
   const bool galerkin = s.geometry->method == MatchingMethod::galerkin;
-  const SideSeries series = galerkin ? side_series(s) : SideSeries{};
+  const SideSeries empty;
+  const SideSeries& series = galerkin ? s.side_series() : empty;
   std::vector<std::pair<Complex, Complex>> out;
   out.reserve(Y.size());
   for (double y : Y) {
@@ -415,7 +424,7 @@ std::vector<std::pair<Complex, Complex>> side_diffraction_velocities(const Solut
 
 std::pair<Complex, Complex> side_diffraction_potentials(const SolutionState& s, double Y) {
   if (s.geometry->method == MatchingMethod::galerkin) {
-    const SideSeries series = side_series(s);
+    const SideSeries& series = s.side_series();
     return {galerkin_side(s, series, LoadCase::diffraction_symmetric, Y, false).phi,
             galerkin_side(s, series, LoadCase::diffraction_antisymmetric, Y, false).phi};
   }
@@ -454,7 +463,8 @@ Complex side_vertical_velocity(const FrequencyResult& result, const Problem& pro
   const double xx = combo.mirror ? -x : x;
   const double Y = y + geo.h;
   const bool galerkin = geo.method == MatchingMethod::galerkin;
-  const SideSeries series = galerkin ? side_series(s) : SideSeries{};
+  const SideSeries empty;
+  const SideSeries& series = galerkin ? s.side_series() : empty;
   Complex value{};
   for (int L = 0; L < detail::load_case_count; ++L) {
     const Complex w = combo.weight[static_cast<std::size_t>(L)];

@@ -7,6 +7,7 @@
 // row-major over their dimensions in the order given.
 #pragma once
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,11 +36,17 @@ struct RectangleDataset {
   std::vector<double> drift_force_near_field;  ///< fixed body by pressure integration (empty unless asked)
   std::vector<double> drift_coefficient_CT;    ///< C_T of the paper's 1-DOF models (omega), beta = 0
   std::vector<ConvergenceSummary> convergence;  ///< (omega)
+  /// Points (x, y) [m] where the pressure was asked for, and the linear dynamic pressure per unit wave
+  /// amplitude [Pa/m] there, (omega, wave_direction, point): of the floating body (diffraction plus the
+  /// radiation of its motions) and of the fixed body. On the free surface (y = 0, |x| >= b) the
+  /// elevation is pressure / (rho g) (free_surface_elevation, NaN elsewhere).
+  std::vector<std::array<double, 2>> points;
+  std::vector<Complex> pressure, pressure_fixed, free_surface_elevation;
 };
 
 /// Solves every frequency (validated, any order) and assembles the dataset. near_field adds the
 /// pressure-integrated drift of the fixed body (slower).
 RectangleDataset solve_dataset(const RectangleSolver& solver, std::span<const double> omega, const BodyProperties& properties,
-                               bool near_field = false);
+                               bool near_field = false, std::span<const std::array<double, 2>> points = {});
 
 }  // namespace nami::hydro

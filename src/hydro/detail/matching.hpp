@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 #include <array>
 #include <complex>
+#include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -85,6 +87,15 @@ struct LoadSolution {
   std::array<Complex, 3> body_integral{};  ///< int over the whole body of phi n_i dS, i = surge, heave, rotation (origin)
 };
 
+/// The exterior data along the line x = b for the accelerated side formulas, modes m = 1..Ms
+/// (rectangle_field.cpp); computed once per solution, on first use.
+struct SideSeries {
+  int Ms = 0, P = 0;
+  std::vector<double> k, N;           ///< exact evanescent wavenumbers and norms
+  Eigen::MatrixXd F, Fbar, dFbar;     ///< F_p(k_m c), F_p(m pi r), F_p'(m pi r): row m-1
+  Eigen::VectorXd e_one, e_vrot;      ///< full-depth projections of the side functions (m = 1..Ms)
+};
+
 struct SolutionState {
   std::shared_ptr<const Geometry> geometry;
   double omega = 0, k0 = 0;
@@ -93,6 +104,12 @@ struct SolutionState {
   double reference_x = 0, reference_y = 0;  ///< the rotation centre of the results
   std::array<LoadSolution, load_case_count> loads;
   [[nodiscard]] Complex incident_amplitude() const;  ///< A = -i g / omega
+  /// The side series (galerkin), built on first use (thread-safe).
+  [[nodiscard]] const SideSeries& side_series() const;
+
+ private:
+  mutable std::once_flag side_once_;
+  mutable std::shared_ptr<const SideSeries> side_;
 };
 
 /// Galerkin matching with P edge functions and the exterior data ext (its first M terms). The gap
