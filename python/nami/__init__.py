@@ -1,12 +1,13 @@
 """nami (波, "wave"): from the sea to a design value.
 
 Wave spectra and sea-state parameters (nami.spectra), the linear dispersion relation (nami.waves),
-and the environment and direction conventions (nami.core). Units are SI and radians everywhere;
+region-matching hydrodynamics of a 2-D floating rectangle (nami.hydro), and the environment and
+direction conventions (nami.core). Units are SI and radians everywhere;
 spectra are one-sided S(omega) in m^2 s/rad. Directions inside nami are "going to, counter-clockwise
 from east" in radians; buoy data use "coming from, clockwise from north" in degrees.
 """
 from .errors import Error, InvalidArgument, IoError, NumericalError  # noqa: F401  (before _core)
 from ._core import __version__  # noqa: F401
-from . import core, simulate, spectra, waves  # noqa: F401
+from . import core, hydro, simulate, spectra, waves  # noqa: F401
 
-__all__ = ["core", "waves", "spectra", "simulate", "Error", "InvalidArgument", "NumericalError", "IoError", "__version__"]
+__all__ = ["core", "waves", "spectra", "simulate", "hydro", "Error", "InvalidArgument", "NumericalError", "IoError", "__version__"]

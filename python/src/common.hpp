@@ -39,6 +39,7 @@ nb::object vectorize(nb::handle x, F&& f) {
 void bind_core(nb::module_& m);
 void bind_waves(nb::module_& m);
 void bind_spectra(nb::module_& m);
+void bind_hydro(nb::module_& m);
 void bind_simulate(nb::module_& m);
 
 }  // namespace nami::python

@@ -59,6 +59,8 @@ NB_MODULE(_core, m) {
   bind_waves(waves);
   nb::module_ spectra = m.def_submodule("spectra", "Wave spectra, sea-state parameters, directional spreading");
   bind_spectra(spectra);
+  nb::module_ hydro = m.def_submodule("hydro", "Region-matching hydrodynamics of a 2-D floating rectangle (Nagasaki 1982)");
+  bind_hydro(hydro);
   nb::module_ simulate = m.def_submodule("simulate", "Random linear seas and the records of linear sensors");
   bind_simulate(simulate);
 }

@@ -1,0 +1,68 @@
+"""nami.hydro: linear hydrodynamics of a 2-D floating rectangle in finite depth by region matching
+(Nagasaki 1982, section 6). See help(nami.hydro.RectangleSolver).
+
+Frame: x along the waves, y up, origin on the still water line at the centre of the section; every
+quantity per unit length. Complex amplitudes follow capytaine: x(t) = Re{X exp(-i omega t)}. Degrees
+of freedom Surge, Heave, Pitch (rotation about the solver's reference point, positive +x side down);
+wave direction beta = 0 travels towards +x, pi towards -x.
+
+    solver = nami.hydro.RectangleSolver(half_beam=0.65, draft=0.2235, depth=1.08, g=9.8, rho=1000.0)
+    r = solver.solve(3.0)                 # one frequency: r.added_mass, r.excitation_force, r.reflection ...
+    ds = solver.sweep(numpy.linspace(0.5, 8, 76), kg=0.1)   # dict of numpy arrays, capytaine layout
+    xr = nami.hydro.to_xarray(ds)         # an xarray.Dataset with capytaine's names and dimensions
+"""
+from ._core.hydro import *  # noqa: F401,F403
+from ._core import hydro as _compiled
+
+__doc__ = __doc__  # keep the module docstring above
+
+
+def to_xarray(sweep):
+    """The dict of RectangleSolver.sweep as an xarray.Dataset in capytaine's layout: coordinates omega [rad/s],
+    radiating_dof, influenced_dof, wave_direction [rad] (and point); variables added_mass, radiation_damping,
+    excitation_force, diffraction_force, Froude_Krylov_force, reflection, transmission, raos, drift_force, ...
+    (complex values as complex dtype)."""
+    import xarray as xr
+
+    dofs = list(sweep["dofs"])
+    coords = {"omega": sweep["omega"], "radiating_dof": dofs, "influenced_dof": dofs,
+              "wave_direction": sweep["wave_direction"]}
+    radiation = ("omega", "radiating_dof", "influenced_dof")
+    excitation = ("omega", "wave_direction", "influenced_dof")
+    wave = ("omega", "wave_direction")
+    variables = {
+        "wavenumber": (("omega",), sweep["wavenumber"], "rad/m"),
+        # nami's added_mass[omega, j, i] is the force on influenced dof i from radiating dof j
+        "added_mass": (radiation, sweep["added_mass"], "kg/m, kg m/m, kg m^2/m"),
+        "radiation_damping": (radiation, sweep["radiation_damping"], "kg/s/m, kg m/s/m, kg m^2/s/m"),
+        "excitation_force": (excitation, sweep["excitation_force"], "N/m per m, N m/m per m"),
+        "Haskind_excitation_force": (excitation, sweep["Haskind_excitation_force"], "N/m per m, N m/m per m"),
+        "diffraction_force": (excitation, sweep["diffraction_force"], "N/m per m, N m/m per m"),
+        "Froude_Krylov_force": (excitation, sweep["Froude_Krylov_force"], "N/m per m, N m/m per m"),
+        "reflection": (wave, sweep["reflection"], "-"),
+        "transmission": (wave, sweep["transmission"], "-"),
+        "raos": (("omega", "wave_direction", "radiating_dof"), sweep["raos"], "m/m, rad/m"),
+        "total_reflection": (wave, sweep["total_reflection"], "-"),
+        "total_transmission": (wave, sweep["total_transmission"], "-"),
+        "drift_force": (wave, sweep["drift_force"], "N/m per m^2"),
+        "drift_force_fixed": (wave, sweep["drift_force_fixed"], "N/m per m^2"),
+        "drift_coefficient_CT": (("omega",), sweep["drift_coefficient_CT"], "-"),
+    }
+    if "drift_force_near_field" in sweep:
+        variables["drift_force_near_field"] = (wave, sweep["drift_force_near_field"], "N/m per m^2")
+    if "pressure" in sweep:
+        coords["point_x"] = ("point", sweep["points"][:, 0])
+        coords["point_y"] = ("point", sweep["points"][:, 1])
+        at = ("omega", "wave_direction", "point")
+        variables["pressure"] = (at, sweep["pressure"], "Pa per m")
+        variables["pressure_fixed"] = (at, sweep["pressure_fixed"], "Pa per m")
+        variables["free_surface_elevation"] = (at, sweep["free_surface_elevation"], "m/m")
+    data = {name: xr.Variable(dims, values, {"units": units}) for name, (dims, values, units) in variables.items()}
+    attrs = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in sweep["attrs"].items()}
+    attrs["convention"] = "Re{X exp(-i omega t)} (capytaine)"
+    attrs["rotation_center"] = str(tuple(attrs["rotation_center"]))
+    attrs["center_of_mass"] = str(tuple(attrs["center_of_mass"]))
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+__all__ = [name for name in dir(_compiled) if not name.startswith("_")] + ["to_xarray"]
