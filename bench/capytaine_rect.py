@@ -58,7 +58,7 @@ def run_capytaine(length, panel, omegas):
 def main():
     kappa = [0.5, 1.0, 2.0]
     omegas = [math.sqrt(2 * G * k / (2 * B)) for k in kappa]
-    solver = hydro.RectangleSolver(B, D, H, g=G, rho=RHO, tolerance=1e-8)
+    solver = hydro.RectangleSolver(B, D, H, g=G, rho=RHO, tolerance=1e-6)
     t0 = time.perf_counter()
     n_repeat = 200
     for _ in range(n_repeat):
@@ -66,13 +66,13 @@ def main():
             solver.solve(w)
     nami_time = (time.perf_counter() - t0) / (n_repeat * len(omegas))
     nami_results = [solver.solve(w) for w in omegas]
-    panel = 0.08
+    panel = 0.1
     lengths = [4 * 2 * B, 8 * 2 * B]
     runs = {L: run_capytaine(L, panel, omegas) for L in lengths}
 
     print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}, "
           f"capytaine {cpt.__version__}, nami {nami.__version__}")
-    print(f"nami (Python binding, tol 1e-8, radiation x3 + diffraction): {nami_time * 1e3:.3f} ms per frequency")
+    print(f"nami (Python binding, automatic modes to tol 1e-6, radiation x3 + diffraction): {nami_time * 1e3:.3f} ms per frequency")
     for L, (faces, res) in runs.items():
         t = np.mean([r["seconds"] for r in res])
         print(f"capytaine box L = {L:.2f} m ({faces} panels + lid, panel {panel} m): {t:.2f} s per frequency "

@@ -360,16 +360,12 @@ FrequencyResult RectangleSolver::Impl::assemble(double omega, const detail::Exte
   require_finite(r);
 
   auto state = std::make_shared<detail::SolutionState>();
-  LoadSolutions stored = loads;
-  if (geo.method == MatchingMethod::galerkin)
-    for (int L = 0; L < detail::load_case_count; ++L)
-      detail::fill_gap_coefficients(geo, static_cast<LoadCase>(L), stored[static_cast<std::size_t>(L)]);
   state->geometry = geometry;
   state->omega = omega;
   state->k0 = k0;
   state->exterior = ext;
   state->P = P;
-  state->loads = std::move(stored);
+  state->loads = loads;
   state->reference_x = xr;
   state->reference_y = yr;
   r.state = std::move(state);

@@ -355,14 +355,15 @@ Complex half_domain_potential(const SolutionState& s, LoadCase load, double X, d
     return value;
   }
   // Under the body, 0 <= X < b, 0 <= Y <= c.
-  Complex value = particular(load, X, Y, c) + (data.symmetric ? sol.gap[0] : sol.gap[0] * X / b);
-  const int stored = static_cast<int>(sol.gap.size()) - 1;
+  const std::vector<Complex>& gap = s.gap_coefficients(load);
+  Complex value = particular(load, X, Y, c) + (data.symmetric ? gap[0] : gap[0] * X / b);
+  const int stored = static_cast<int>(gap.size()) - 1;
   int n = 1;
   for (; n <= stored; ++n) {
     const double lambda = n * pi / c;
     const double fx = gap_x_factor(lambda, X, b, data.symmetric);
     if (fx < 1e-17) return value;
-    value += sol.gap[static_cast<std::size_t>(n)] * std::cos(lambda * Y) * fx;
+    value += gap[static_cast<std::size_t>(n)] * std::cos(lambda * Y) * fx;
   }
   if (!galerkin) return value;
   const int needed = static_cast<int>(std::ceil(40.0 * c / (pi * (b - X)))) + 2;
@@ -403,6 +404,17 @@ namespace detail {
 const SideSeries& SolutionState::side_series() const {
   std::call_once(side_once_, [this] { side_ = std::make_shared<const SideSeries>(make_side_series(*this)); });
   return *side_;
+}
+
+const std::vector<Complex>& SolutionState::gap_coefficients(LoadCase load) const {
+  std::call_once(gap_once_, [this] {
+    for (int L = 0; L < load_case_count; ++L) {
+      LoadSolution copy = loads[static_cast<std::size_t>(L)];
+      if (geometry->method == MatchingMethod::galerkin) fill_gap_coefficients(*geometry, static_cast<LoadCase>(L), copy);
+      gap_[static_cast<std::size_t>(L)] = std::move(copy.gap);
+    }
+  });
+  return gap_[static_cast<std::size_t>(load)];
 }
 
 std::vector<std::pair<Complex, Complex>> side_diffraction_velocities(const SolutionState& s, const std::vector<double>& Y) {

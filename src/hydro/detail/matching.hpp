@@ -106,10 +106,14 @@ struct SolutionState {
   [[nodiscard]] Complex incident_amplitude() const;  ///< A = -i g / omega
   /// The side series (galerkin), built on first use (thread-safe).
   [[nodiscard]] const SideSeries& side_series() const;
+  /// The gap coefficients alpha_n (n = 0..gap_terms) of a load case: the classical solution's own, the
+  /// galerkin ones built on first use (thread-safe).
+  [[nodiscard]] const std::vector<Complex>& gap_coefficients(LoadCase load) const;
 
  private:
-  mutable std::once_flag side_once_;
+  mutable std::once_flag side_once_, gap_once_;
   mutable std::shared_ptr<const SideSeries> side_;
+  mutable std::array<std::vector<Complex>, load_case_count> gap_;
 };
 
 /// Galerkin matching with P edge functions and the exterior data ext (its first M terms). The gap

@@ -88,23 +88,27 @@ double sinh_ratio(double k, double Y, double h) {
 
 }  // namespace
 
+namespace {
+// p and its derivatives p^(k), k = 0..degree.
+int derivatives(const Poly& p, std::array<Poly, 9>& d) {
+  const int n = p.degree();
+  d[0] = p;
+  for (int k = 1; k <= n; ++k) d[static_cast<std::size_t>(k)] = d[static_cast<std::size_t>(k - 1)].derivative();
+  return n;
+}
+}  // namespace
+
 double integrate_cos(const Poly& p, double kappa, double a, double b) {
   if (p.is_zero() || b == a) return 0.0;
   if (kappa * (b - a) <= 4.0) return gauss20([&](double Y) { return p(Y) * std::cos(kappa * Y); }, a, b);
-  // Antiderivative sum_j (-1)^j [p^(2j) sin / kappa^(2j+1) + p^(2j+1) cos / kappa^(2j+2)].
+  // Antiderivative sum_k p^(k) (sin, cos, -sin, -cos)[k mod 4] / kappa^(k+1).
+  std::array<Poly, 9> d;
+  const int n = derivatives(p, d);
   auto antiderivative = [&](double Y) {
     const double s = std::sin(kappa * Y), co = std::cos(kappa * Y);
-    Poly d = p;
-    double sum = 0.0, power = kappa, sign = 1.0;
-    for (int j = 0; j <= 4 && !d.is_zero(); ++j) {
-      sum += sign * d(Y) * s / power;
-      d = d.derivative();
-      power *= kappa;
-      sum += sign * d(Y) * co / power;
-      d = d.derivative();
-      power *= kappa;
-      sign = -sign;
-    }
+    const double trig[4] = {s, co, -s, -co};
+    double sum = 0.0, power = kappa;
+    for (int k = 0; k <= n; ++k, power *= kappa) sum += d[static_cast<std::size_t>(k)](Y) * trig[k % 4] / power;
     return sum;
   };
   return antiderivative(b) - antiderivative(a);
@@ -113,19 +117,13 @@ double integrate_cos(const Poly& p, double kappa, double a, double b) {
 double integrate_cosh_normalised(const Poly& p, double k, double h, double a, double b) {
   if (p.is_zero() || b == a) return 0.0;
   if (k * (b - a) <= 4.0) return gauss20([&](double Y) { return p(Y) * cosh_ratio(k, Y, h); }, a, b);
-  // Antiderivative sum_j [p^(2j) sinh / k^(2j+1) - p^(2j+1) cosh / k^(2j+2)], over cosh(k h).
+  // Antiderivative sum_k (+sinh, -cosh)[k mod 2] p^(k) / k^(k+1), over cosh(k h).
+  std::array<Poly, 9> d;
+  const int n = derivatives(p, d);
   auto antiderivative = [&](double Y) {
     const double s = sinh_ratio(k, Y, h), co = cosh_ratio(k, Y, h);
-    Poly d = p;
     double sum = 0.0, power = k;
-    for (int j = 0; j <= 4 && !d.is_zero(); ++j) {
-      sum += d(Y) * s / power;
-      d = d.derivative();
-      power *= k;
-      sum -= d(Y) * co / power;
-      d = d.derivative();
-      power *= k;
-    }
+    for (int j = 0; j <= n; ++j, power *= k) sum += d[static_cast<std::size_t>(j)](Y) * (j % 2 == 0 ? s : -co) / power;
     return sum;
   };
   return antiderivative(b) - antiderivative(a);
