@@ -20,11 +20,10 @@ CASES = [
 ]
 
 
-def quantities(r):
-    g, rho = 9.8, 1000.0
-    drift = hydro.drift_force_far_field(r.reflection, r.transmission, r.wavenumber, 1.0, g, rho)  # depth only enters n
+def quantities(r, depth):
+    drift = hydro.drift_force_far_field(r.reflection, r.transmission, r.wavenumber, depth)  # fixed body, far field
     return np.array([r.added_mass[0, 0], r.added_mass[1, 1], r.added_mass[2, 2], r.radiation_damping[0, 0],
-                     r.radiation_damping[1, 1], r.radiation_damping[2, 2], abs(r.reflection)])
+                     r.radiation_damping[1, 1], r.radiation_damping[2, 2], drift, abs(r.reflection)])
 
 
 def relative(a, ref):
@@ -35,18 +34,18 @@ def relative(a, ref):
 
 def table_modes(case):
     name, b, d, h, g, rho, w = case
-    ref = quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=48, exterior_terms=2048).solve(w))
+    ref = quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=48, exterior_terms=2048).solve(w), h)
     print(f"\n#### {name} (h - d)/b = {(h - d) / b:.2f}: relative error against Galerkin P = 48, M = 2048")
-    print("| method | modes | A11 | A22 | A33 | B11 | B22 | B33 | abs(R) (absolute) | worst |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| method | modes | A11 | A22 | A33 | B11 | B22 | B33 | drift (far field) | abs(R) (absolute) | worst |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     four = {}
     for P in [1, 2, 3, 4, 6, 8, 12, 16, 24, 32]:
-        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=P, exterior_terms=2048).solve(w)), ref)
+        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=P, exterior_terms=2048).solve(w), h), ref)
         print(f"| galerkin | P = {P} | " + " | ".join(f"{x:.1e}" for x in e) + f" | {e.max():.1e} |")
         if e.max() < 5e-5 and "galerkin" not in four:
             four["galerkin"] = P
     for N in [8, 16, 32, 64, 128, 256, 512]:
-        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, method="classical", modes=N).solve(w)), ref)
+        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, method="classical", modes=N).solve(w), h), ref)
         M = round(N * h / (h - d)) + 2
         print(f"| classical | N = {N} (M + 1 = {M}) | " + " | ".join(f"{x:.1e}" for x in e) + f" | {e.max():.1e} |")
         if e.max() < 5e-5 and "classical" not in four:
@@ -57,12 +56,12 @@ def table_modes(case):
 
 def table_exterior(case):
     name, b, d, h, g, rho, w = case
-    ref = quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=16, exterior_terms=8192).solve(w))
+    ref = quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=16, exterior_terms=8192).solve(w), h)
     print(f"\n#### {name}: exterior terms M of the inner sums (P = 16), relative error against M = 8192")
-    print("| M | A11 | A22 | A33 | B11 | B22 | B33 | abs(R) | worst |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| M | A11 | A22 | A33 | B11 | B22 | B33 | drift | abs(R) | worst |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for M in [8, 16, 32, 64, 128, 256, 512, 1024]:
-        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=16, exterior_terms=M).solve(w)), ref)
+        e = relative(quantities(hydro.RectangleSolver(b, d, h, g=g, rho=rho, modes=16, exterior_terms=M).solve(w), h), ref)
         print(f"| {M} | " + " | ".join(f"{x:.1e}" for x in e) + f" | {e.max():.1e} |")
 
 

@@ -14,8 +14,6 @@ wave direction beta = 0 travels towards +x, pi towards -x.
 from ._core.hydro import *  # noqa: F401,F403
 from ._core import hydro as _compiled
 
-__doc__ = __doc__  # keep the module docstring above
-
 
 def to_xarray(sweep):
     """The dict of RectangleSolver.sweep as an xarray.Dataset in capytaine's layout: coordinates omega [rad/s],

@@ -81,6 +81,9 @@ def test_paper_example_side_by_side():
     (["--method", "bem"], "method [-] must be galerkin or classical"),
     (["--format", "xml"], "--format"),
     (["--point", "0,-0.2"], "inside the body"),
+    (["--point", "1"], "--point [m] must be x,y"),
+    (["--point", "1,nan"], "--point y"),
+    (["--mooring-surge", "nan"], "mooring"),
 ])
 def test_bad_input_exits_2_with_one_line(args, fragment):
     base = dict(zip(BASE[2::2], BASE[3::2]))

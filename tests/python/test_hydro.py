@@ -94,6 +94,16 @@ def test_bad_frequency_and_points(solver):
         r.potential("radiation", 1, 0.0, -0.2)
     with pytest.raises(nami.InvalidArgument, match="mooring must be a 3 x 3"):
         solver.sweep([1.0], mooring=[1.0, 2.0])
+    with pytest.raises(nami.InvalidArgument, match="points"):
+        solver.sweep([1.0], points=[1.0, 2.0, 3.0])
+    with pytest.raises(nami.InvalidArgument, match="problem"):
+        r.potential("scattering", 0, 3.0, -1.0)
+    with pytest.raises(nami.InvalidArgument, match="relations"):
+        hydro.paper_row(r, solver, "exact")
+    with pytest.raises(nami.InvalidArgument, match="table"):
+        hydro.nagasaki1982_case(7)
+    with pytest.raises(nami.InvalidArgument, match="kg"):
+        solver.sweep([1.0], kg=float("inf"))
 
 
 def test_no_convergence_is_a_numerical_error():

@@ -356,7 +356,11 @@ Eigen::MatrixXd model_sum(int P, double r) {
   // with rho the Bernstein ellipse through the nearest singularity, 2/r - 1 beyond t = 1.
   const double delta = 2.0 / r - 2.0;
   const double rho = 1.0 + delta + std::sqrt((1.0 + delta) * (1.0 + delta) - 1.0);
-  const int n = std::min(1200, static_cast<int>(std::ceil(19.0 / std::log(rho))) + P + 8);
+  const double needed = std::ceil(19.0 / std::log(rho)) + P + 8;
+  if (needed > 4000)
+    throw NumericalError("region matching: the draft is too small against the depth (h - d)/h = " + std::to_string(r) +
+                         " for the closed-form exterior sums (needs d/h > ~3e-6)");
+  const int n = static_cast<int>(needed);
   Eigen::MatrixXd smooth = double_integral(P, n, [r](double u) { return log_sinc(0.5 * pi * r * u); });
   Eigen::VectorXd I = Eigen::VectorXd::Zero(P);
   I[0] = 2.0 * edge_weight_half_integral();
