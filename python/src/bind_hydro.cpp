@@ -11,6 +11,7 @@
 #include "common.hpp"
 #include "nami/core/error.hpp"
 #include "nami/hydro/drift_force.hpp"
+#include "nami/hydro/model_test.hpp"
 #include "nami/hydro/motions.hpp"
 #include "nami/hydro/nagasaki1982.hpp"
 #include "nami/hydro/rectangle.hpp"

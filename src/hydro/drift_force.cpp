@@ -49,11 +49,4 @@ double drift_force_near_field(const FrequencyResult& result, int wave_direction,
   return wave_direction == 0 ? force : -force;
 }
 
-double phase_difference_coefficient(double eps_y, double eps_x) {
-  check::finite(eps_y, "eps_y", "rad");
-  check::finite(eps_x, "eps_x", "rad");
-  const double c = std::cos(eps_y - eps_x);
-  return c * c;
-}
-
 }  // namespace nami::hydro

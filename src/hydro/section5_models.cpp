@@ -6,7 +6,7 @@
 
 #include "nami/core/check.hpp"
 #include "nami/core/direction.hpp"
-#include "nami/hydro/drift_force.hpp"
+#include "nami/hydro/model_test.hpp"  // phase_difference_coefficient (C_T, eq. 6.51)
 
 namespace nami::hydro::section5 {
 

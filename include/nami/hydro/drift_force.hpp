@@ -27,8 +27,7 @@ double drift_force_maruo(Complex reflection, const Environment& environment);
 /// absorbs the r^(-2/3) corner singularity of |grad phi|^2) with `points` nodes.
 double drift_force_near_field(const FrequencyResult& result, int wave_direction, int points = 40);
 
-/// The paper's phase-difference drift coefficient (Tasai; Nagasaki eq. 6.51): C_T = cos^2(eps_y - eps_x) [-],
-/// eps_y and eps_x the heave and surge motion phases [rad] (any consistent convention).
-double phase_difference_coefficient(double eps_y, double eps_x);
+// The paper's phase-difference coefficient C_T = cos^2(eps_y - eps_x) (Tasai; Nagasaki eqs. 3.4, 4.3,
+// 6.51) is nami::hydro::phase_difference_coefficient in model_test.hpp.
 
 }  // namespace nami::hydro

@@ -6,6 +6,7 @@
 
 #include "nami/core/error.hpp"
 #include "nami/hydro/drift_force.hpp"
+#include "nami/hydro/model_test.hpp"
 #include "nami/hydro/motions.hpp"
 #include "nami/hydro/nagasaki1982.hpp"
 #include "nami/hydro/rectangle.hpp"
@@ -238,7 +239,7 @@ TEST(RectangleMotions, InvalidInputIsRejected) {
   const auto r = solver.solve(1.0);
   NAMI_EXPECT_INVALID(drift_force_near_field(r, 2), "wave_direction");
   NAMI_EXPECT_INVALID(drift_force_near_field(r, 0, 1), "points");
-  NAMI_EXPECT_INVALID(phase_difference_coefficient(NAN, 0.0), "eps_y [rad]");
+  NAMI_EXPECT_INVALID(phase_difference_coefficient(NAN, 0.0), "heave_phase_lead [rad]");
   NAMI_EXPECT_INVALID(section5::respond({1.0, 0.0, 1.0, 0.0, 1.0, 0.0}), "inertia [kg/m]");
   NAMI_EXPECT_INVALID(section5::respond({NAN, 1.0, 1.0, 0.0, 1.0, 0.0}), "omega [rad/s]");
   NAMI_EXPECT_INVALID(nagasaki1982::printed_table(7), "table [-] must be 5");
