@@ -65,4 +65,6 @@ NB_MODULE(_core, m) {
   bind_simulate(simulate);
   nb::module_ structure = m.def_submodule("structure", "Floating structures: hydrostatics, Froude scaling, model tests, drift, case files and runs");
   bind_structure(structure);
+  nb::module_ buoy = m.def_submodule("buoy", "Directional wave-buoy analysis: individual waves, buoy response, free decay, records");
+  bind_buoy_waves(buoy);
 }
