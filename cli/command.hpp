@@ -14,6 +14,7 @@ struct Command {
 
 void add_spectrum_command(CLI::App& root, std::vector<Command>& commands);
 void add_report_command(CLI::App& root, std::vector<Command>& commands);
+void add_hydro_command(CLI::App& root, std::vector<Command>& commands);
 void add_run_command(CLI::App& root, std::vector<Command>& commands);
 void add_hydrostatics_command(CLI::App& root, std::vector<Command>& commands);
 void add_froude_command(CLI::App& root, std::vector<Command>& commands);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::vector<nami::cli::Command> commands;
   nami::cli::add_report_command(app, commands);
   nami::cli::add_spectrum_command(app, commands);
+  nami::cli::add_hydro_command(app, commands);
   nami::cli::add_run_command(app, commands);
   nami::cli::add_hydrostatics_command(app, commands);
   nami::cli::add_froude_command(app, commands);
