@@ -34,7 +34,9 @@ def spectrum_parameters():
     efth = xr.DataArray(density * 2 * np.pi, coords={"freq": freq}, dims=["freq"], name="efth")
 
     def with_nami():
-        return nami.spectra.parameters_from_table(omega, nami.spectra.JonswapSpectrum(4.0, 10.0, 3.3).density(omega))
+        # Both add an omega^-5 tail above the last frequency (wavespectra's hs(tail=True) default).
+        return nami.spectra.parameters_from_table(omega, nami.spectra.JonswapSpectrum(4.0, 10.0, 3.3).density(omega),
+                                                  tail_exponent=5.0)
 
     def with_wavespectra():
         return (float(efth.spec.hs()), float(efth.spec.tp()), float(efth.spec.tm01()), float(efth.spec.tm02()))
@@ -47,6 +49,9 @@ def spectrum_parameters():
           f"wavespectra {t_ws*1e6:.0f} us, ratio {t_ws/t_nami:.1f}")
     print(f"   hs {p['hs']:.6f} vs {ws[0]:.6f}; tp {p['tp']:.4f} vs {ws[1]:.4f}; "
           f"tm01 {p['tm01']:.6f} vs {ws[2]:.6f}; tm02 {p['tm02']:.6f} vs {ws[3]:.6f}")
+    exact = s.parameters()  # closed-form / adaptive moments of the continuous JONSWAP to infinity
+    print(f"   exact: hs {exact['hs']:.6f}, tm01 {exact['tm01']:.6f}, tm02 {exact['tm02']:.6f} "
+          f"(wavespectra's tm01/tm02 carry no tail)")
 
 
 def dispersion():
