@@ -63,8 +63,14 @@ void add_run_command(CLI::App& root, std::vector<Command>& commands) {
   auto* app = root.add_subcommand(
       "run",
       "Run a case file (docs/case_files.md): validates it, then writes the results folder (summary.md, results.json, "
-      "CSV, plots) atomically. Without a case: the built-in default case, Nagasaki's (1982) semi-submersible at full "
-      "scale (examples/semisub.toml).");
+      "results.nc, CSV, plots) atomically. Without a case: the built-in default case, Nagasaki's (1982) "
+      "semi-submersible at full scale (examples/semisub.toml). Stages: (1) hydrostatics: displacement, KB, KG, BM, GM "
+      "about both axes, natural periods; (2) hydrodynamics: RAOs (surge/sway, heave, pitch/roll per unit wave "
+      "amplitude, m/m and rad/m, with phases) and mean drift coefficients over the regular-wave periods [s] in head, "
+      "beam and following seas, from the 2-D region-matching solver applied through the loaded width l [m] "
+      "(Nagasaki 1982; a 3-D solver can replace this stage); (3) slow drift: with a mooring and drift tables; "
+      "(4) statistics: significant, 1/10 and expected-maximum amplitudes [m, rad] and mean drift force [N] in each "
+      "sea state (long- or short-crested), long-term exceedance over a scatter diagram.");
   app->add_option("case", o->case_file, "case file (TOML); none: the built-in semi-submersible");
   app->add_option("--out", o->out, "results folder (replaced if it exists; default: the case's outputs.directory)");
   app->add_flag("--no-plots", o->no_plots, "do not render plots (no gnuplot needed)");

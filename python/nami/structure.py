@@ -37,7 +37,10 @@ def render_matplotlib(figure, png):
 def run(case=None, out=None, plots=True):
     """Run a case (a Case, a path to a case file, or None for the built-in semi-submersible) into the results
     folder out (default: the case's outputs.directory). Plots are drawn with matplotlib. Returns the report
-    (folder, files, stages, skipped, summary)."""
+    (folder, files, stages, skipped, summary, results): results maps each stage id (hydrostatics,
+    hydrodynamics, slow_drift, statistics) to its results.json object in SI units (RAOs in m/m and rad/m,
+    drift force in N/m^2 per wave amplitude squared, statistics in m or rad, mean drift force in N).
+    hydrodynamic_tables(case) returns the RAO and drift arrays themselves."""
     if case is None:
         case = builtin_case()  # noqa: F405
     elif not isinstance(case, Case):  # noqa: F405

@@ -513,8 +513,14 @@ void bind_structure(nb::module_& m) {
         d["folder"] = report.folder.string();
         d["files"] = report.files;
         nb::list stages;
-        for (const auto& s : report.stages) stages.append(s.id);
+        nb::dict results;
+        const nb::object loads = nb::module_::import_("json").attr("loads");
+        for (const auto& s : report.stages) {
+          stages.append(s.id);
+          results[s.id.c_str()] = loads(s.json);
+        }
         d["stages"] = stages;
+        d["results"] = results;
         nb::list skipped;
         for (const auto& [title, reason] : report.skipped) skipped.append(nb::make_tuple(title, reason));
         d["skipped"] = skipped;
@@ -523,7 +529,47 @@ void bind_structure(nb::module_& m) {
       },
       "case"_a, "out"_a.none() = nb::none(), "render"_a.none() = nb::none(),
       "Run a case into the results folder out (default: the case's outputs.directory), atomically. render(figure: dict, "
-      "png: str) draws each figure (nami.structure.run() passes a matplotlib renderer).");
+      "png: str) draws each figure (nami.structure.run() passes a matplotlib renderer). Returns a dict: folder, files, "
+      "stages (ids), skipped [(title, reason)], summary (the Markdown), results {stage id: the stage's results.json "
+      "object, SI units}: hydrostatics; hydrodynamics (method, headings with loaded_width [m], period [s], omega "
+      "[rad/s]); statistics (responses: sigma, significant_amplitude = 2 sigma, one_tenth_amplitude, expected_maximum "
+      "[m or rad] per sea state, heading and response; mean_drift [N]; long_term). The full tables are in the folder's "
+      "CSV files and results.nc.");
+  m.def(
+      "hydrodynamic_tables",
+      [](const io::Case& c) {
+        const auto t = io::strip_hydrodynamics(c);
+        nb::dict d;
+        d["method"] = t.method;
+        d["omega"] = to_numpy(t.omega);
+        nb::list headings;
+        for (const auto& h : t.headings) {
+          nb::dict e;
+          e["heading"] = h.heading;
+          e["loaded_width"] = h.loaded_width;
+          e["dofs"] = h.dofs;
+          e["units"] = h.units;
+          std::vector<double> amplitude, phase;
+          for (const auto& row : h.rao)
+            for (const auto& v : row) {
+              amplitude.push_back(std::abs(v));
+              phase.push_back(std::arg(v));
+            }
+          e["rao_amplitude"] = to_numpy(amplitude, {h.rao.size(), t.omega.size()});
+          e["rao_phase"] = to_numpy(phase, {h.rao.size(), t.omega.size()});
+          e["drift_force"] = to_numpy(h.drift_force);
+          e["drift_force_fixed"] = to_numpy(h.drift_force_fixed);
+          e["drift_coefficient"] = to_numpy(h.drift_coefficient);
+          headings.append(e);
+        }
+        d["headings"] = headings;
+        return d;
+      },
+      "case"_a,
+      "The hydrodynamics stage's tables without writing a folder: the 2-D region-matching section along the waves "
+      "applied through the loaded width l (Nagasaki 1982). Returns {method, omega [rad/s], headings: [{heading [rad], "
+      "loaded_width [m], dofs, units, rao_amplitude [dof, omega] (m/m, rad/m), rao_phase [dof, omega] [rad], "
+      "drift_force [omega] [N/m^2, per wave amplitude squared], drift_force_fixed [N/m^2], drift_coefficient [-]}]}.");
 }
 
 }  // namespace nami::python

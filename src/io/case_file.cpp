@@ -13,6 +13,7 @@
 #include "nami/core/grid.hpp"
 #include "nami/core/units.hpp"
 #include "nami/hydro/model_test.hpp"
+#include "nami/hydro/rectangle.hpp"
 #include "nami/spectra/spreading.hpp"
 #include "nami_builtin_case.hpp"  // generated from examples/semisub.toml (src/CMakeLists.txt)
 
@@ -460,6 +461,7 @@ void read_seas(Section& s, Case& c) {
   seas.spreading_parameter = s.number("spreading_parameter").value_or(0.0);
   auto states = s.tables("sea_state");
   const auto scatter = s.string("scatter_diagram_file");
+  seas.storm_duration = s.quantity("storm_duration", time_d, false, Domain::positive).value_or(seas.storm_duration);
   s.finish();
 
   checked(s, s.key_of("headings"), [&] {
@@ -516,6 +518,24 @@ void read_seas(Section& s, Case& c) {
   }
 }
 
+void read_hydrodynamics(Section& s, CaseHydrodynamics& h) {
+  h.method = s.string("method").value_or(h.method);
+  const auto modes = s.integer("modes");
+  h.tolerance = s.number("tolerance").value_or(h.tolerance);
+  s.finish();
+  checked(s, "method", [&] {
+    try {
+      return hydro::matching_method_from_string(h.method);
+    } catch (const InvalidArgument&) {
+      throw InvalidArgument(s.key_path("method") + " [-] must be galerkin or classical, got " + h.method);
+    }
+  });
+  if (modes) {
+    h.modes = checked(s, "modes", [&] { return check::integer_in_range(*modes, 0, 96, s.key_path("modes")); });
+  }
+  checked(s, "tolerance", [&] { return check::in_range(h.tolerance, 1e-12, 0.1, s.key_path("tolerance"), "-"); });
+}
+
 void read_outputs(Section& s, CaseOutputs& out) {
   out.directory = s.string("directory").value_or("nami-results");
   const auto formats = s.strings("formats");
@@ -523,11 +543,12 @@ void read_outputs(Section& s, CaseOutputs& out) {
   s.finish();
   if (out.directory.empty()) s.fail("directory", s.key_path("directory") + " must not be empty");
   if (formats) {
-    out.csv = out.json = false;
+    out.csv = out.json = out.netcdf = false;
     for (const auto& f : *formats) {
       if (f == "csv") out.csv = true;
       else if (f == "json") out.json = true;
-      else s.fail("formats", s.key_path("formats") + " [-] must be a list of csv, json, got " + f);
+      else if (f == "netcdf") out.netcdf = true;
+      else s.fail("formats", s.key_path("formats") + " [-] must be a list of csv, json, netcdf, got " + f);
     }
   }
 }
@@ -541,6 +562,7 @@ Case read(const toml::table& root, const std::string& source, const std::filesys
   auto environment = top.table("environment");
   auto structure = top.table("structure");
   auto seas = top.table("seas");
+  auto hydrodynamics = top.table("hydrodynamics");
   auto outputs = top.table("outputs");
   top.finish();  // a misspelt table first, then what is missing
   if (!environment) fail_at(top.where(), "[environment] is required (depth_m, g_m_per_s2, rho_kg_per_m3)");
@@ -633,6 +655,7 @@ Case read(const toml::table& root, const std::string& source, const std::filesys
     c.seas.headings = {0.0};
     c.seas.loaded_widths = {c.structure.body.projected_width(pi)};
   }
+  if (hydrodynamics) read_hydrodynamics(*hydrodynamics, c.hydrodynamics);
   if (outputs) read_outputs(*outputs, c.outputs);
   return c;
 }

@@ -84,14 +84,9 @@ StagePtr make_pending_stage(std::string id, std::string title, std::string reaso
 std::vector<StagePtr> default_stages() {
   std::vector<StagePtr> stages;
   stages.push_back(detail::make_hydrostatics_stage());
-  stages.push_back(detail::make_pending_stage(
-      "hydrodynamics", "RAOs and drift coefficients",
-      "not available in this version of nami: the region-matching solver (2-D, applied to the 3-D body through "
-      "the loaded width l of each heading, as Nagasaki 1982 does) has not landed yet"));
+  stages.push_back(detail::make_hydrodynamics_stage());
   stages.push_back(detail::make_slow_drift_stage());
-  stages.push_back(detail::make_pending_stage(
-      "statistics", "Motion and force statistics in the sea states",
-      "not available in this version of nami: short- and long-term response statistics need the RAOs"));
+  stages.push_back(detail::make_statistics_stage());
   return stages;
 }
 
@@ -104,13 +99,16 @@ RunReport run_case(const Case& c, const RunOptions& options, const std::vector<S
   RunReport report;
   report.folder = out;
   std::vector<std::string> figure_notes;
+  RunContext context;
+  context.netcdf.set_attribute("title", c.name);
+  context.netcdf.set_attribute("source", "nami " + std::string(NAMI_VERSION) + " run of " + c.source);
   for (const auto& stage : stages) {
-    const std::string reason = stage->skip_reason(c);
+    const std::string reason = stage->skip_reason(c, context);
     if (!reason.empty()) {
       report.skipped.emplace_back(stage->title(), reason);
       continue;
     }
-    StageOutput output = stage->run(c, folder.staging());
+    StageOutput output = stage->run(c, folder.staging(), context);
     for (const auto& figure : output.figures) {
       if (!c.outputs.plots) continue;
       if (!options.render) {
@@ -125,6 +123,10 @@ RunReport run_case(const Case& c, const RunOptions& options, const std::vector<S
 
   std::vector<std::string> files = {"summary.md"};
   if (c.outputs.json) files.push_back("results.json");
+  if (c.outputs.netcdf && !context.netcdf.variables().empty()) {
+    write_netcdf(context.netcdf, folder.staging() / "results.nc");
+    files.push_back("results.nc");
+  }
   for (const auto& s : report.stages) files.insert(files.end(), s.files.begin(), s.files.end());
 
   if (c.outputs.json) {
@@ -154,7 +156,8 @@ RunReport run_case(const Case& c, const RunOptions& options, const std::vector<S
   md += "Case `" + c.source + "`, nami " + std::string(NAMI_VERSION) +
         ". Environment: depth " + (c.environment.is_deep() ? std::string("infinite") : detail::format_g(c.environment.depth) + " m") +
         ", g " + detail::format_g(c.environment.g) + " m/s^2, rho " + detail::format_g(c.environment.rho) +
-        " kg/m^3. Every number here is also in results.json (SI units).\n\n";
+        " kg/m^3. Every number here is also in results.json" +
+        (!c.outputs.netcdf || context.netcdf.variables().empty() ? std::string() : std::string(" and results.nc")) + " (SI units).\n\n";
   for (const auto& s : report.stages) md += "## " + s.title + "\n\n" + s.summary_markdown + "\n";
   if (!report.skipped.empty()) {
     md += "## Not computed\n\n";

@@ -22,6 +22,24 @@ class SlowDriftStage : public Stage {
     return {};
   }
 
+  // Without drift tables in the case, the hydrodynamics stage's drift coefficients (when it ran).
+  [[nodiscard]] std::string skip_reason(const Case& c, const RunContext& context) const override {
+    if (c.drift.empty() && context.hydrodynamics && c.mooring && !c.seas.sea_states.empty()) return {};
+    return skip_reason(c);
+  }
+  [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder, RunContext& context) const override {
+    if (!c.drift.empty() || !context.hydrodynamics) return run(c, folder);
+    Case computed = c;
+    for (const auto& h : context.hydrodynamics->headings)
+      computed.drift.push_back({h.heading, h.loaded_width, context.hydrodynamics->omega, h.drift_force, 0});
+    StageOutput out = run(computed, folder);
+    const std::string given = "Drift coefficients are the case's tables";
+    const auto at = out.summary_markdown.find(given);
+    if (at != std::string::npos)
+      out.summary_markdown.replace(at, given.size(), "Drift coefficients from the hydrodynamics stage (2-D strip, region matching)");
+    return out;
+  }
+
   [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder) const override {
     double mass = 0.0;
     for (const auto& w : c.structure.weights) mass += w.mass;

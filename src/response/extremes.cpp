@@ -169,4 +169,13 @@ LargestInDuration largest_in_duration(const ShortTermStatistics& s, double durat
   return out;
 }
 
+double rayleigh_mean_of_highest(double fraction) {
+  check::in_range(fraction, std::numeric_limits<double>::min(), 1.0, "fraction", "-");
+  // Rayleigh amplitudes a (sigma = 1) exceed x with probability exp(-x^2/2); the highest fraction p lie
+  // above x_p, and their mean is (1/p) integral_{x_p}^inf a f(a) da = x_p + (1/p) integral_{x_p}^inf e^{-a^2/2} da.
+  const double x = std::sqrt(-2.0 * std::log(fraction));
+  const double tail = std::sqrt(std::numbers::pi / 2.0) * std::erfc(x / std::numbers::sqrt2);
+  return x + tail / fraction;
+}
+
 }  // namespace nami::response

@@ -59,11 +59,19 @@ struct CaseSeas {
   double spreading_parameter = 0.0;
   std::vector<CaseSeaState> sea_states;
   std::optional<std::filesystem::path> scatter_diagram_file;  ///< resolved against the case's folder
+  double storm_duration = 3.0 * 3600.0;  ///< duration of each sea state for the expected maximum [s]
+};
+
+/// Options of the hydrodynamics stage's region-matching solver ([hydrodynamics]).
+struct CaseHydrodynamics {
+  std::string method = "galerkin";  ///< hydro::MatchingMethod name: galerkin | classical
+  int modes = 0;                    ///< edge functions (galerkin) or gap modes (classical); 0: automatic
+  double tolerance = 1e-6;          ///< relative tolerance of the automatic choice (0, 0.1]
 };
 
 struct CaseOutputs {
   std::filesystem::path directory = "nami-results";  ///< resolved against the working directory
-  bool csv = true, json = true;
+  bool csv = true, json = true, netcdf = true;
   bool plots = true;
 };
 
@@ -79,6 +87,7 @@ struct Case {
   std::optional<CaseMooring> mooring;
   std::vector<CaseDrift> drift;
   CaseSeas seas;
+  CaseHydrodynamics hydrodynamics;
   CaseOutputs outputs;
 };
 

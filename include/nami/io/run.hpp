@@ -2,10 +2,13 @@
 // and its part of the one-page summary. The folder is built in a temporary sibling and moved into place
 // when every stage has finished (io::AtomicDirectory): a run never leaves a half-written folder.
 //
-// Stages today: hydrostatics (always), slow drift (when the case gives drift coefficients and a mooring).
-// The hydrodynamic stage (RAOs and drift coefficients from the region-matching solver) and the statistics
-// stage (short- and long-term responses) are listed in default_stages() and report themselves as not yet
-// available; when they land they replace those entries and read what they need from the Case.
+// Stages: hydrostatics (always); hydrodynamics (RAOs and mean drift coefficients per heading, from the 2-D
+// region-matching solver applied to the 3-D body through the loaded width l of each heading, Nagasaki 1982
+// eqs. 3.4-3.5 and 5.1); slow drift (when the case gives drift coefficients and a mooring); statistics
+// (short-term motion and drift-force statistics in the sea states, long-term over a scatter diagram).
+// Stages hand results to later stages through a RunContext: the hydrodynamics stage leaves a generic
+// per-heading table of transfer functions and drift coefficients (HydrodynamicTables) that the statistics
+// stage consumes, so that a 3-D solver or a RAO file can supply the same table instead.
 #pragma once
 
 #include <filesystem>
@@ -15,8 +18,11 @@
 #include <string_view>
 #include <vector>
 
+#include <complex>
+
 #include "nami/hydro/hydrostatics.hpp"
 #include "nami/io/case_file.hpp"
+#include "nami/io/netcdf.hpp"
 
 namespace nami::io {
 
@@ -44,6 +50,38 @@ struct StageOutput {
   std::vector<Figure> figures;     ///< plots to render into the folder
 };
 
+/// Transfer functions and mean drift of the 3-D body at one relative heading, on HydrodynamicTables::omega.
+struct HydrodynamicHeading {
+  double heading = 0.0;       ///< relative heading [rad] (0 head seas, pi/2 beam seas)
+  double loaded_width = 0.0;  ///< l [m] through which 2-D results apply (0 when the source is 3-D)
+  std::vector<std::string> dofs;   ///< motion names ("surge", "heave", "pitch"; "sway", "heave", "roll")
+  std::vector<std::string> units;  ///< RAO unit of each ("m/m", "rad/m")
+  /// Complex RAO [dof][frequency], per unit wave amplitude, Re{X e^{-i omega t}}, phase relative to the
+  /// incident crest at the body's centre.
+  std::vector<std::vector<std::complex<double>>> rao;
+  /// Mean drift force on the body per unit wave amplitude squared, along the wave travel [N/m^2]
+  /// (F = D zeta_A^2 in regular waves).
+  std::vector<double> drift_force;
+  /// The same for the body held fixed [N/m^2] (the reflection limit).
+  std::vector<double> drift_force_fixed;
+  /// Drift coefficient C = D / (n rho g l) [-] (Nagasaki eqs. 3.5, 4.1; 1 for total reflection).
+  std::vector<double> drift_coefficient;
+};
+
+/// What a hydrodynamic stage hands to the statistics: one table per heading on one frequency grid.
+struct HydrodynamicTables {
+  std::string method;           ///< how the tables were obtained (shown in the outputs)
+  std::vector<double> omega;    ///< wave frequencies [rad/s], strictly increasing
+  std::vector<HydrodynamicHeading> headings;
+};
+
+/// Results passed from stage to stage within one run, and the run's NetCDF dataset (results.nc), to
+/// which each stage adds its variables.
+struct RunContext {
+  std::shared_ptr<const HydrodynamicTables> hydrodynamics;
+  NetcdfDataset netcdf;
+};
+
 class Stage {
  public:
   virtual ~Stage() = default;
@@ -53,10 +91,15 @@ class Stage {
   [[nodiscard]] virtual std::string skip_reason(const Case& c) const = 0;
   /// Computes and writes its files into `folder` (the staging folder).
   [[nodiscard]] virtual StageOutput run(const Case& c, const std::filesystem::path& folder) const = 0;
+  /// The same, within a run: stages that hand results to later ones (or use earlier ones') override these.
+  [[nodiscard]] virtual std::string skip_reason(const Case& c, const RunContext&) const { return skip_reason(c); }
+  [[nodiscard]] virtual StageOutput run(const Case& c, const std::filesystem::path& folder, RunContext&) const {
+    return run(c, folder);
+  }
 };
 using StagePtr = std::unique_ptr<Stage>;
 
-/// hydrostatics, hydrodynamics (not yet available), slow drift, statistics (not yet available).
+/// hydrostatics, hydrodynamics, slow drift, statistics.
 std::vector<StagePtr> default_stages();
 
 using FigureRenderer = std::function<void(const Figure& figure, const std::filesystem::path& png)>;
@@ -74,8 +117,8 @@ struct RunReport {
   std::string summary_markdown;
 };
 
-/// Runs the stages on the case and commits the results folder: summary.md, results.json, each stage's
-/// files and figures. Throws (and leaves nothing behind) if any stage fails.
+/// Runs the stages on the case and commits the results folder: summary.md, results.json, results.nc (when
+/// a stage added variables to it), each stage's files and figures. Throws (and leaves nothing behind) if any stage fails.
 RunReport run_case(const Case& c, const RunOptions& options, const std::vector<StagePtr>& stages);
 RunReport run_case(const Case& c, const RunOptions& options);
 
@@ -87,6 +130,12 @@ struct HydrostaticRow {
   std::string unit;         ///< SI unit
   std::string description;  ///< how it is obtained
 };
+/// The hydrodynamics stage's computation on its own: RAOs and drift coefficients of the case's structure at
+/// the case's headings (multiples of 90 deg) and regular-wave periods (default 6.5-24 s every 0.5 s), from
+/// the 2-D rectangular section along the waves (the body's extent along them, the case's draft) applied
+/// through the loaded width l. Mass, KG and radii of gyration per unit loaded width from the hydrostatics.
+HydrodynamicTables strip_hydrodynamics(const Case& c);
+
 std::vector<HydrostaticRow> hydrostatic_rows(const hydro::HydrostaticReport& report);
 
 /// The hydrostatic table as aligned text (masses in t), CSV (SI, shortest round-trip numbers), JSON (SI) and

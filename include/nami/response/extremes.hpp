@@ -59,4 +59,10 @@ struct LargestInDuration {
 };
 LargestInDuration largest_in_duration(const ShortTermStatistics& statistics, double duration);
 
+/// Mean of the highest `fraction` (0 < fraction <= 1) of Rayleigh amplitudes of a narrow-band response, in
+/// units of sigma: x_p + sqrt(2 pi) Phi_c(x_p) / p with x_p = sqrt(-2 ln p) (Longuet-Higgins 1952):
+/// 1/3 gives 2.0022 (the "significant" amplitude, 2 sigma by convention), 1/10 gives 2.5457, 1 gives
+/// sqrt(pi/2).
+double rayleigh_mean_of_highest(double fraction);
+
 }  // namespace nami::response

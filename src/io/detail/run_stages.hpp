@@ -10,6 +10,8 @@ namespace nami::io::detail {
 
 StagePtr make_hydrostatics_stage();
 StagePtr make_slow_drift_stage();
+StagePtr make_hydrodynamics_stage();
+StagePtr make_statistics_stage();
 /// A stage that is part of the workflow but not in this version of nami: it always reports `reason`.
 StagePtr make_pending_stage(std::string id, std::string title, std::string reason);
 

@@ -256,7 +256,38 @@ period_s = 9.0
   expect_error(std::string(minimal) + edit(seas, "headings_deg", "loaded_widths_m = [10.0]\nheadings_deg"), 21,
                "must have the same length");
   expect_error(std::string(minimal) + "[seas]\nscatter_diagram_file = \"no-such-file.csv\"\n", 21, "does not exist");
-  expect_error(std::string(minimal) + "[outputs]\nformats = [\"csv\", \"netcdf\"]\n", 21, "must be a list of csv, json, got netcdf");
+  expect_error(std::string(minimal) + "[outputs]\nformats = [\"csv\", \"xlsx\"]\n", 21, "must be a list of csv, json, netcdf, got xlsx");
+}
+
+TEST(CaseFile, HydrodynamicsAndStatisticsKeys) {
+  // Defaults when absent.
+  const Case d = parse_case(minimal, "case.toml");
+  EXPECT_EQ(d.hydrodynamics.method, "galerkin");
+  EXPECT_EQ(d.hydrodynamics.modes, 0);
+  EXPECT_EQ(d.hydrodynamics.tolerance, 1e-6);
+  EXPECT_EQ(d.seas.storm_duration, 3.0 * 3600.0);
+  EXPECT_TRUE(d.outputs.netcdf);
+  // Given values, in any unit of the right kind.
+  const std::string hydro = "[hydrodynamics]\nmethod = \"classical\"\nmodes = 12\ntolerance = 1e-4\n";
+  const Case c = parse_case(std::string(minimal) + "[seas]\nstorm_duration_min = 90.0\n" + hydro, "case.toml");
+  EXPECT_EQ(c.hydrodynamics.method, "classical");
+  EXPECT_EQ(c.hydrodynamics.modes, 12);
+  EXPECT_EQ(c.hydrodynamics.tolerance, 1e-4);
+  EXPECT_EQ(c.seas.storm_duration, 5400.0);
+  EXPECT_FALSE(parse_case(std::string(minimal) + "[outputs]\nformats = [\"csv\"]\n", "case.toml").outputs.netcdf);
+  // Every new key: unknown, wrong type, missing unit, out of range, NaN; each names the key and its line.
+  const std::string m(minimal);
+  expect_error(m + edit(hydro, "\"classical\"", "\"fem\""), 22, "hydrodynamics.method [-] must be galerkin or classical, got fem");
+  expect_error(m + edit(hydro, "modes = 12", "modes = -1"), 23, "hydrodynamics.modes [-] must be an integer in [0, 96], got -1");
+  expect_error(m + edit(hydro, "modes = 12", "modes = 200"), 23, "hydrodynamics.modes [-] must be an integer in [0, 96]");
+  expect_error(m + edit(hydro, "modes = 12", "modes = 2.5"), 23, "hydrodynamics.modes must be an integer, got a number");
+  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = 0.5"), 24, "hydrodynamics.tolerance [-] must be in");
+  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = nan"), 24, "hydrodynamics.tolerance [-] must be in");
+  expect_error(m + edit(hydro, "modes = 12", "modez = 12"), 23, "unknown key hydrodynamics.modez");
+  expect_error(m + "[seas]\nstorm_duration = 3.0\n", 22, "seas.storm_duration needs a unit: write storm_duration_s");
+  expect_error(m + "[seas]\nstorm_duration_h = -3.0\n", 22, "seas.storm_duration_h [h] must be > 0");
+  expect_error(m + "[seas]\nstorm_duration_h = nan\n", 22, "seas.storm_duration_h [h] must be > 0");
+  expect_error(m + "[seas]\nstorm_duration_days = 1.0\n", 22, "'days' is not a unit for storm_duration");
 }
 
 TEST(CaseFile, SyntaxErrorsAndFiles) {

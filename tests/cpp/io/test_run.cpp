@@ -44,7 +44,7 @@ TEST(Run, BuiltinCaseWritesItsFolder) {
                      }};
   const Case c = builtin_case();
   const auto report = run_case(c, options);
-  EXPECT_EQ(rendered, 1);
+  EXPECT_EQ(rendered, 4);  // hydrostatic curves, RAOs, drift coefficients, response spectra
   for (const char* name : {"summary.md", "results.json", "hydrostatics.csv", "hydrostatic_parts.csv",
                            "hydrostatic_curves.csv", "hydrostatic_curves.png"})
     EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
@@ -52,11 +52,10 @@ TEST(Run, BuiltinCaseWritesItsFolder) {
   std::vector<std::string> siblings;
   for (const auto& e : std::filesystem::directory_iterator(parent)) siblings.push_back(e.path().filename().string());
   EXPECT_EQ(siblings, std::vector<std::string>{"results"});
-  // Stages: hydrostatics ran; the pending ones and slow drift (no drift tables in this case) say why not.
-  ASSERT_EQ(report.stages.size(), 1u);
-  ASSERT_EQ(report.skipped.size(), 3u);
-  EXPECT_NE(report.skipped[0].second.find("loaded width"), std::string::npos);
-  EXPECT_NE(report.skipped[1].second.find("no drift coefficients"), std::string::npos);
+  // Stages: hydrostatics, hydrodynamics and statistics ran; slow drift (no drift tables in this case) says why not.
+  ASSERT_EQ(report.stages.size(), 3u);
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_NE(report.skipped[0].second.find("no drift coefficients"), std::string::npos);
 
   // results.json holds the same numbers as the hydrostatic report.
   const auto json = nlohmann::json::parse(read_text(out / "results.json"));
@@ -124,8 +123,8 @@ coefficient = [1.0, 1.2, 1.6, 1.8, 1.5, 1.0, 0.4, 0.1]
   ASSERT_TRUE(c.mooring);
   const auto parent = fresh_dir("drift");
   const auto report = run_case(c, {parent / "results", {}});
-  ASSERT_EQ(report.stages.size(), 2u);
-  EXPECT_EQ(report.stages[1].id, "slow_drift");
+  ASSERT_EQ(report.stages.size(), 4u);
+  EXPECT_EQ(report.stages[2].id, "slow_drift");
   EXPECT_TRUE(std::filesystem::exists(parent / "results" / "slow_drift.csv"));
   const auto json = nlohmann::json::parse(read_text(parent / "results" / "results.json"));
   const auto& first = json["stages"]["slow_drift"]["results"][0];

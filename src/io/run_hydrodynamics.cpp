@@ -1,0 +1,297 @@
+// The hydrodynamics stage of `nami run`: RAOs and mean drift coefficients of the structure per heading.
+//
+// Nagasaki (1982) applies 2-D results to the 3-D body through its loaded width l (eqs. 3.4-3.5, 5.1): the
+// structure is taken as a rectangular section as broad as the body is long along the waves (260 m in head
+// seas, 130 m in beam seas) at the case's draft, and every force per unit length is multiplied by the width
+// l across the waves (130 m, 260 m). nami does the same with its region-matching solver (hydro/rectangle.hpp),
+// with the structure's mass, KG and radius of gyration per unit loaded width from the hydrostatics; the
+// section's own waterplane gives the restoring (the paper's rho g B l of eq. 5.1, consistent with the
+// section's exciting force, so that the heave RAO tends to 1 in long waves). The result is a generic
+// HydrodynamicTables that a 3-D solver or a RAO file could provide instead.
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "detail/run_stages.hpp"
+#include "nami/core/check.hpp"
+#include "nami/core/constants.hpp"
+#include "nami/hydro/rectangle_dataset.hpp"
+#include "nami/io/atomic.hpp"
+
+namespace nami::io {
+
+namespace {
+
+using detail::csv_table;
+using detail::format_g;
+using detail::markdown_table;
+
+constexpr double tiny_angle = 1e-9;
+
+bool is_beam(double heading) { return std::abs(heading - 0.5 * pi) < tiny_angle; }
+bool is_head_or_following(double heading) { return heading < tiny_angle || std::abs(heading - pi) < tiny_angle; }
+
+// The paper's period range at full scale (Table 1: 0.46-1.70 s at 1:200 -> 6.5-24 s), every 0.5 s.
+std::vector<double> default_periods() {
+  std::vector<double> t;
+  for (int i = 0; i <= 35; ++i) t.push_back(6.5 + 0.5 * i);
+  return t;
+}
+
+struct StripSection {
+  double heading = 0.0, loaded_width = 0.0, breadth = 0.0;
+  hydro::RectangleDataset dataset;
+};
+
+struct StripResult {
+  HydrodynamicTables tables;
+  std::vector<StripSection> sections;
+  std::vector<double> period;  ///< [s], on tables.omega
+};
+
+StripResult compute_strip(const Case& c) {
+  for (double h : c.seas.headings)
+    if (!is_beam(h) && !is_head_or_following(h))
+      throw InvalidArgument("seas.headings: the 2-D strip method (Nagasaki 1982) applies in head, beam and following "
+                            "seas only (0, 90, 180 deg), got " + check::format_number(h * rad_to_deg) + " deg");
+  const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
+  const auto& st = report.stability;
+  StripResult out;
+  const std::vector<double> periods = c.seas.regular_periods.empty() ? default_periods() : c.seas.regular_periods;
+  out.period.assign(periods.rbegin(), periods.rend());  // decreasing period: increasing omega
+  std::vector<double> omega;
+  for (double t : out.period) omega.push_back(two_pi / t);
+  out.tables.omega = omega;
+
+  hydro::SolverOptions options;
+  options.method = hydro::matching_method_from_string(c.hydrodynamics.method);
+  options.modes = c.hydrodynamics.modes;
+  options.tolerance = c.hydrodynamics.tolerance;
+  out.tables.method = "2-D strip results applied through loaded width l (Nagasaki 1982 eqs. 3.4-3.5, 5.1): "
+                      "region-matching solver (" + c.hydrodynamics.method + " matching) on the rectangular section "
+                      "along the waves at the case's draft; a 3-D solver can replace this stage";
+
+  for (std::size_t i = 0; i < c.seas.headings.size(); ++i) {
+    const double heading = c.seas.headings[i];
+    const bool beam = is_beam(heading);
+    StripSection section;
+    section.heading = heading;
+    section.loaded_width = c.seas.loaded_widths[i];
+    // Extent along the waves: the width across a direction normal to their travel (pi - heading in the body frame).
+    section.breadth = c.structure.body.projected_width(pi - heading + 0.5 * pi);
+    const double keel = c.structure.body.lowest_point();
+    const hydro::Rectangle body{0.5 * section.breadth, report.draft - keel, 0.0, 0.0};
+    const double l = section.loaded_width;
+    hydro::BodyProperties props;
+    props.mass = st.mass / l;
+    props.kg = st.kg - keel;
+    props.height = c.structure.body.highest_point() - keel;
+    const std::optional<double> inertia = beam ? (c.structure.inertia_roll ? c.structure.inertia_roll : st.inertia_roll)
+                                               : (c.structure.inertia_pitch ? c.structure.inertia_pitch : st.inertia_pitch);
+    if (inertia) props.gyradius = std::sqrt(*inertia / st.mass);
+    if (c.mooring) props.mooring[hydro::surge][hydro::surge] = c.mooring->stiffness / l;
+    const hydro::RectangleSolver solver(body, c.environment, options);
+    section.dataset = hydro::solve_dataset(solver, omega, props);
+    const auto& ds = section.dataset;
+
+    HydrodynamicHeading h;
+    h.heading = heading;
+    h.loaded_width = l;
+    h.dofs = beam ? std::vector<std::string>{"sway", "heave", "roll"} : std::vector<std::string>{"surge", "heave", "pitch"};
+    h.units = {"m/m", "m/m", "rad/m"};
+    h.rao.assign(3, {});
+    for (std::size_t k = 0; k < omega.size(); ++k) {
+      // Wave direction 0 of the section (beta = 0: x along the wave travel).
+      for (int dof = 0; dof < 3; ++dof) h.rao[dof].push_back(ds.raos[(k * 2 + 0) * 3 + static_cast<std::size_t>(dof)]);
+      const double kh = ds.wavenumber[k] * c.environment.depth;
+      const double n = 0.5 * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
+      h.drift_force.push_back(ds.drift_force[k * 2] * l);
+      h.drift_force_fixed.push_back(ds.drift_force_fixed[k * 2] * l);
+      h.drift_coefficient.push_back(ds.drift_force[k * 2] / (n * c.environment.rho * c.environment.g));
+    }
+    out.tables.headings.push_back(std::move(h));
+    out.sections.push_back(std::move(section));
+  }
+  return out;
+}
+
+// The rows of the summary table: the grid periods nearest to 8, 12, 16, 20, 24 s (each once).
+std::vector<std::size_t> summary_rows(const std::vector<double>& period) {
+  std::vector<std::size_t> rows;
+  for (double target : {8.0, 12.0, 16.0, 20.0, 24.0}) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < period.size(); ++k)
+      if (std::abs(period[k] - target) < std::abs(period[best] - target)) best = k;
+    if (std::find(rows.begin(), rows.end(), best) == rows.end()) rows.push_back(best);
+  }
+  std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return period[a] < period[b]; });
+  return rows;
+}
+
+class HydrodynamicsStage : public Stage {
+ public:
+  using Stage::run;
+  using Stage::skip_reason;
+  [[nodiscard]] std::string id() const override { return "hydrodynamics"; }
+  [[nodiscard]] std::string title() const override { return "RAOs and drift coefficients"; }
+  [[nodiscard]] std::string skip_reason(const Case& c) const override {
+    if (c.environment.is_deep()) return "the region-matching solver needs a finite depth ([environment] depth_m)";
+    for (double h : c.seas.headings)
+      if (!is_beam(h) && !is_head_or_following(h))
+        return "the 2-D strip method applies in head, beam and following seas only (headings 0, 90, 180 deg); the case "
+               "gives " + format_g(h * rad_to_deg, 4) + " deg";
+    return {};
+  }
+  [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder) const override {
+    RunContext context;
+    return run(c, folder, context);
+  }
+  [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder, RunContext& context) const override {
+    StripResult strip = compute_strip(c);
+    const auto& t = strip.tables;
+    const std::size_t nf = t.omega.size(), nh = t.headings.size();
+    StageOutput out;
+    out.id = id();
+    out.title = title();
+
+    // CSV: one row per heading and frequency.
+    std::vector<std::vector<double>> rows;
+    nlohmann::json headings = nlohmann::json::array();
+    int max_modes = 0;
+    for (std::size_t i = 0; i < nh; ++i) {
+      const auto& h = t.headings[i];
+      const auto& ds = strip.sections[i].dataset;
+      for (const auto& cs : ds.convergence) max_modes = std::max(max_modes, cs.modes);
+      for (std::size_t k = 0; k < nf; ++k) {
+        std::vector<double> r = {h.heading * rad_to_deg, h.loaded_width, strip.sections[i].breadth, strip.period[k], t.omega[k]};
+        for (int dof = 0; dof < 3; ++dof) {
+          r.push_back(std::abs(h.rao[dof][k]));
+          r.push_back(std::arg(h.rao[dof][k]));
+        }
+        r.push_back(h.drift_force[k]);
+        r.push_back(h.drift_force_fixed[k]);
+        r.push_back(h.drift_coefficient[k]);
+        for (int dof = 0; dof < 3; ++dof) r.push_back(ds.added_mass[(k * 3 + dof) * 3 + dof] * h.loaded_width);
+        for (int dof = 0; dof < 3; ++dof) r.push_back(ds.radiation_damping[(k * 3 + dof) * 3 + dof] * h.loaded_width);
+        rows.push_back(std::move(r));
+      }
+      headings.push_back({{"heading_deg", h.heading * rad_to_deg},
+                          {"loaded_width", h.loaded_width},
+                          {"section_breadth", strip.sections[i].breadth},
+                          {"dofs", h.dofs},
+                          {"units", h.units},
+                          {"section_mass_per_length", strip.sections[i].dataset.mass_properties.mass},
+                          {"section_inertia_per_length", strip.sections[i].dataset.mass_properties.inertia}});
+    }
+    if (c.outputs.csv) {
+      write_file_atomically(
+          folder / "hydrodynamics.csv",
+          csv_table({"heading_deg", "loaded_width_m", "section_breadth_m", "period_s", "omega_rad_per_s",
+                     "horizontal_rao_m_per_m", "horizontal_phase_rad", "heave_rao_m_per_m", "heave_phase_rad",
+                     "rotation_rao_rad_per_m", "rotation_phase_rad", "drift_force_n_per_m2", "drift_force_fixed_n_per_m2",
+                     "drift_coefficient", "added_mass_horizontal_kg", "added_mass_heave_kg", "added_mass_rotation_kg_m2",
+                     "damping_horizontal_n_s_per_m", "damping_heave_n_s_per_m", "damping_rotation_n_m_s"},
+                    rows,
+                    t.method + ". horizontal = surge (head/following seas) or sway (beam seas), rotation = pitch or roll; "
+                    "phases relative to the incident crest at the body's centre, Re{X e^{-i omega t}}, x along the wave "
+                    "travel; drift force along the wave travel, F = D zeta_A^2; C = D / (n rho g l); added mass and "
+                    "damping of the section times l"));
+      out.files.push_back("hydrodynamics.csv");
+    }
+
+    // NetCDF: dims heading x omega (x dof).
+    auto& nc = context.netcdf;
+    nc.add_dimension("heading", nh);
+    nc.add_dimension("omega", nf);
+    nc.add_dimension("dof", 3);
+    std::vector<double> heading_values, widths, amplitude, phase, drift, fixed, coefficient;
+    for (const auto& h : t.headings) {
+      heading_values.push_back(h.heading);
+      widths.push_back(h.loaded_width);
+      for (std::size_t k = 0; k < nf; ++k) {
+        for (int dof = 0; dof < 3; ++dof) {
+          amplitude.push_back(std::abs(h.rao[dof][k]));
+          phase.push_back(std::arg(h.rao[dof][k]));
+        }
+        drift.push_back(h.drift_force[k]);
+        fixed.push_back(h.drift_force_fixed[k]);
+        coefficient.push_back(h.drift_coefficient[k]);
+      }
+    }
+    nc.add_variable("heading", {"heading"}, heading_values, {{"units", "rad"}, {"long_name", "relative heading, 0 head seas, pi/2 beam seas"}});
+    nc.add_variable("omega", {"omega"}, t.omega, {{"units", "rad/s"}, {"long_name", "wave frequency"}});
+    nc.add_variable("period", {"omega"}, strip.period, {{"units", "s"}});
+    nc.add_string_variable("dof", "dof", {"horizontal", "heave", "rotation"},
+                           {{"long_name", "surge (head/following seas) or sway (beam seas); heave; pitch or roll"}});
+    nc.add_variable("loaded_width", {"heading"}, widths, {{"units", "m"}});
+    nc.add_variable("rao_amplitude", {"heading", "omega", "dof"}, amplitude,
+                    {{"units", "m/m (horizontal, heave), rad/m (rotation)"}, {"long_name", "RAO amplitude per unit wave amplitude"}});
+    nc.add_variable("rao_phase", {"heading", "omega", "dof"}, phase,
+                    {{"units", "rad"}, {"long_name", "RAO phase, Re{X e^{-i omega t}}, crest at the centre"}});
+    nc.add_variable("drift_force", {"heading", "omega"}, drift,
+                    {{"units", "N/m^2"}, {"long_name", "mean drift force per unit wave amplitude squared, floating body"}});
+    nc.add_variable("drift_force_fixed", {"heading", "omega"}, fixed, {{"units", "N/m^2"}, {"long_name", "the same, body fixed"}});
+    nc.add_variable("drift_coefficient", {"heading", "omega"}, coefficient, {{"units", "1"}, {"long_name", "C = D / (n rho g l)"}});
+    nc.set_attribute("hydrodynamics_method", t.method);
+
+    // Figures.
+    std::vector<FigurePanel> rao_panels = {{"Horizontal RAO (surge / sway)", "period [s]", "|X| / zeta_A [m/m]", {}, false},
+                                           {"Heave RAO", "period [s]", "|Z| / zeta_A [m/m]", {}, false},
+                                           {"Rotation RAO (pitch / roll)", "period [s]", "|theta| / zeta_A [rad/m]", {}, false}};
+    FigurePanel drift_panel{"Mean drift coefficient C = D / (n rho g l)", "period [s]", "C [-]", {}, false};
+    for (const auto& h : t.headings) {
+      const std::string name = format_g(h.heading * rad_to_deg, 4) + " deg";
+      for (int dof = 0; dof < 3; ++dof) {
+        std::vector<double> y;
+        for (std::size_t k = 0; k < nf; ++k) y.push_back(std::abs(h.rao[dof][k]));
+        rao_panels[dof].series.push_back({name + " (" + h.dofs[dof] + ")", strip.period, y});
+      }
+      drift_panel.series.push_back({name, strip.period, h.drift_coefficient});
+    }
+    out.figures.push_back({"raos.png", rao_panels});
+    out.figures.push_back({"drift_coefficients.png", {drift_panel}});
+
+    // Summary.
+    std::string md = t.method + ". Sections: ";
+    for (std::size_t i = 0; i < nh; ++i)
+      md += std::string(i ? "; " : "") + format_g(t.headings[i].heading * rad_to_deg, 4) + " deg: breadth B = " +
+            format_g(strip.sections[i].breadth, 6) + " m along the waves, loaded width l = " +
+            format_g(t.headings[i].loaded_width, 6) + " m";
+    md += ". Mass, KG and radius of gyration per unit l from the hydrostatics; restoring of the section's waterplane "
+          "(rho g B l, eq. 5.1)" + std::string(c.mooring ? "; mooring stiffness / l in the horizontal mode" : "") +
+          ". Solver: up to " + std::to_string(max_modes) + " modes, tolerance " + format_g(c.hydrodynamics.tolerance, 3) +
+          ". Phases and every frequency in `hydrodynamics.csv` and `results.nc`.\n\n";
+    std::vector<std::vector<std::string>> table;
+    for (const std::size_t k : summary_rows(strip.period))
+      for (const auto& h : t.headings)
+        table.push_back({format_g(strip.period[k], 4), format_g(h.heading * rad_to_deg, 4), format_g(std::abs(h.rao[0][k]), 4),
+                         format_g(std::abs(h.rao[1][k]), 4), format_g(std::abs(h.rao[2][k]), 4),
+                         format_g(h.drift_coefficient[k], 4), format_g(h.drift_force[k] / 1e3, 4)});
+    md += markdown_table({"period [s]", "heading [deg]", "horizontal RAO [m/m]", "heave RAO [m/m]", "rotation RAO [rad/m]",
+                          "drift coefficient C [-]", "drift force D [kN/m^2]"},
+                         table);
+    out.summary_markdown = md;
+
+    nlohmann::json json = {{"method", t.method},
+                           {"headings", headings},
+                           {"period", strip.period},
+                           {"omega", t.omega},
+                           {"max_modes", max_modes},
+                           {"units", {{"period", "s"}, {"omega", "rad/s"}, {"loaded_width", "m"}, {"section_breadth", "m"},
+                                      {"section_mass_per_length", "kg/m"}, {"section_inertia_per_length", "kg m^2/m"}}},
+                           {"files", {"hydrodynamics.csv", "results.nc"}}};
+    out.json = json.dump(2);
+    context.hydrodynamics = std::make_shared<const HydrodynamicTables>(std::move(strip.tables));
+    return out;
+  }
+};
+
+}  // namespace
+
+HydrodynamicTables strip_hydrodynamics(const Case& c) { return compute_strip(c).tables; }
+
+namespace detail {
+StagePtr make_hydrodynamics_stage() { return std::make_unique<HydrodynamicsStage>(); }
+}  // namespace detail
+
+}  // namespace nami::io
