@@ -6,7 +6,10 @@
 // seas). Short-crested seas (a spreading in the case): the body's five motions over headings 0, 90 and 180 deg
 // (surge and pitch vanish in beam seas, sway and roll in head and following seas; following seas take the head
 // seas' section when the case gives no 180 deg), interpolated in heading by the response module's tables.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "detail/run_stages.hpp"
@@ -33,9 +36,14 @@ constexpr double tiny_angle = 1e-9;
 struct ResponseAtHeading {
   std::size_t heading_index = 0;
   double heading = 0.0;
-  std::string name, unit;  ///< response name and its RAO unit
+  std::size_t slot = 0;    ///< index in the response list (the NetCDF "response" dimension)
+  std::string name, unit;  ///< response name at this heading and its RAO unit
   TransferFunctionPtr rao;
 };
+
+// The response dimension: long-crested, the heading's three motions by kind; short-crested, the body's five.
+const std::vector<std::string> long_crested_names = {"horizontal", "heave", "rotation"};
+const std::vector<std::string> short_crested_names = {"surge", "sway", "heave", "roll", "pitch"};
 
 bool long_crested(const Case& c) {
   return c.seas.spreading == "long-crested" || c.seas.spreading == "none";
@@ -51,7 +59,7 @@ std::vector<ResponseAtHeading> long_crested_responses(const HydrodynamicTables& 
       options.symmetry = response::HeadingSymmetry::axisymmetric;
       auto rao = std::make_shared<response::TabulatedTransferFunction>(t.omega, std::vector<double>{h.heading}, h.rao[d],
                                                                       options, h.dofs[d], h.units[d]);
-      out.push_back({i, h.heading, h.dofs[d], h.units[d], rao});
+      out.push_back({i, h.heading, d, h.dofs[d], h.units[d], rao});
     }
   }
   return out;
@@ -89,7 +97,8 @@ std::vector<ResponseAtHeading> short_crested_responses(const HydrodynamicTables&
       {"pitch", "rad/m", response::HeadingSymmetry::symmetric, &head->rao[2], &zero, &following->rao[2]},
   };
   std::vector<ResponseAtHeading> out;
-  for (const auto& col : columns) {
+  for (std::size_t slot = 0; slot < columns.size(); ++slot) {
+    const auto& col = columns[slot];
     std::vector<Complex> values;
     for (std::size_t k = 0; k < nf; ++k) {
       values.push_back((*col.at0)[k]);
@@ -100,7 +109,7 @@ std::vector<ResponseAtHeading> short_crested_responses(const HydrodynamicTables&
     options.symmetry = col.symmetry;
     const auto rao = std::make_shared<response::TabulatedTransferFunction>(
         t.omega, std::vector<double>{0.0, 0.5 * pi, pi}, values, options, col.name, col.unit);
-    for (std::size_t i = 0; i < t.headings.size(); ++i) out.push_back({i, t.headings[i].heading, col.name, col.unit, rao});
+    for (std::size_t i = 0; i < t.headings.size(); ++i) out.push_back({i, t.headings[i].heading, slot, col.name, col.unit, rao});
   }
   return out;
 }
@@ -140,23 +149,16 @@ class StatisticsStage : public Stage {
     out.id = id();
     out.title = title();
 
-    // Response names in order of first appearance (the NetCDF "response" dimension).
-    std::vector<std::string> names;
-    for (const auto& r : responses)
-      if (std::find(names.begin(), names.end(), r.name) == names.end()) names.push_back(r.name);
+    const std::vector<std::string>& names = lc ? long_crested_names : short_crested_names;
     const std::size_t ns = c.seas.sea_states.size(), nh = t.headings.size(), nr = names.size();
-    auto response_index = [&](const std::string& n) {
-      return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
-    };
     std::vector<double> sig(ns * nh * nr, std::nan("")), tenth = sig, largest = sig, sigma = sig, tz = sig, fraction = sig;
     std::vector<double> drift(ns * nh), drift_outside(ns * nh);
 
     std::vector<std::vector<double>> rows, drift_rows;
     std::vector<std::vector<std::string>> table, drift_table;
     nlohmann::json json_states = nlohmann::json::array();
-    FigurePanel spectra_panel{"Response spectra, " + (responses.empty() ? std::string() : responses[std::min<std::size_t>(1, responses.size() - 1)].name) +
-                                  " at " + format_g(t.headings.front().heading * rad_to_deg, 4) + " deg",
-                              "omega [rad/s]", "S_R [unit^2 s/rad]", {}, false};
+    FigurePanel spectra_panel{"Heave response spectra at " + format_g(t.headings.front().heading * rad_to_deg, 4) + " deg",
+                              "omega [rad/s]", "S_R [m^2 s/rad]", {}, false};
     const auto spectrum_omega = linspace(t.omega.front(), t.omega.back(), 120);
     for (std::size_t s = 0; s < ns; ++s) {
       const auto& state = c.seas.sea_states[s];
@@ -167,7 +169,7 @@ class StatisticsStage : public Stage {
         const std::array<double, 1> heading{r.heading};
         const auto st = response::short_term(*r.rao, *spectrum, heading, *spreading, options).front();
         const auto big = response::largest_in_duration(st, c.seas.storm_duration);
-        const std::size_t at = (s * nh + r.heading_index) * nr + response_index(r.name);
+        const std::size_t at = (s * nh + r.heading_index) * nr + r.slot;
         sigma[at] = st.sigma;
         sig[at] = st.significant_amplitude;
         tenth[at] = tenth_factor * st.sigma;
@@ -175,7 +177,7 @@ class StatisticsStage : public Stage {
         tz[at] = st.zero_crossing_period.value_or(std::nan(""));
         fraction[at] = st.moments.wave_variance_fraction;
         rows.push_back({static_cast<double>(s), state.hs, state.period, r.heading * rad_to_deg,
-                        static_cast<double>(response_index(r.name)), st.sigma, sig[at], tenth[at], largest[at], tz[at],
+                        static_cast<double>(r.slot), st.sigma, sig[at], tenth[at], largest[at], tz[at],
                         fraction[at]});
         table.push_back({state.name, format_g(r.heading * rad_to_deg, 4), r.name + " [" + amplitude_unit(r.unit) + "]",
                          format_g(sig[at], 4), format_g(tenth[at], 4), format_g(largest[at], 4)});
@@ -185,7 +187,7 @@ class StatisticsStage : public Stage {
                                {"one_tenth_amplitude", tenth[at]}, {"expected_maximum", largest[at]},
                                {"zero_crossing_period", st.zero_crossing_period ? nlohmann::json(*st.zero_crossing_period) : nlohmann::json()},
                                {"wave_variance_fraction", fraction[at]}});
-        if (r.heading_index == 0 && r.name == names[std::min<std::size_t>(1, nr - 1)]) {
+        if (r.heading_index == 0 && names[r.slot] == "heave") {
           const auto rs = response::response_spectrum(*r.rao, *spectrum, r.heading, *spreading, spectrum_omega, options);
           spectra_panel.series.push_back({state.name, rs.omega, rs.density});
         }
@@ -204,9 +206,13 @@ class StatisticsStage : public Stage {
     }
 
     const std::string storm = format_g(c.seas.storm_duration / 3600.0, 4) + " h";
+    double lowest_fraction = 1.0;
+    for (double f : fraction)
+      if (f < lowest_fraction) lowest_fraction = f;
     if (c.outputs.csv) {
       std::string legend;
       for (std::size_t i = 0; i < nr; ++i) legend += (i ? ", " : "") + std::to_string(i) + " = " + names[i];
+      if (lc) legend += " (horizontal = surge in head and following seas, sway in beam seas; rotation = pitch or roll)";
       write_file_atomically(folder / "statistics.csv",
                             csv_table({"sea_state", "hs_m", "period_s", "heading_deg", "response", "sigma", "significant_amplitude",
                                        "one_tenth_amplitude", "expected_maximum", "zero_crossing_period_s",
@@ -282,8 +288,8 @@ class StatisticsStage : public Stage {
           const auto v = lt.distribution.value_at(levels[j]);
           if (!v.converged) throw NumericalError("long-term level " + format_g(levels[j]) + " of " + r.name + " did not converge");
           x.push_back(v.value);
-          curve[(r.heading_index * nr + response_index(r.name)) * nl + j] = v.value;
-          lt_rows.push_back({r.heading * rad_to_deg, static_cast<double>(response_index(r.name)), levels[j], v.value});
+          curve[(r.heading_index * nr + r.slot) * nl + j] = v.value;
+          lt_rows.push_back({r.heading * rad_to_deg, static_cast<double>(r.slot), levels[j], v.value});
         }
         panel.series.push_back({r.name + " " + format_g(r.heading * rad_to_deg, 4) + " deg", x, levels});
         lt_table.push_back({format_g(r.heading * rad_to_deg, 4), r.name + " [" + amplitude_unit(r.unit) + "]",
@@ -313,7 +319,10 @@ class StatisticsStage : public Stage {
         std::string(lc ? "Long-crested seas at each heading" : "Short-crested seas (" + c.seas.spreading + " spreading)") +
         ", " + std::string(spectra::to_string(c.seas.family)) + " spectra; from the hydrodynamic tables (" + t.method +
         "). Significant = 2 sigma, 1/10 = " + format_g(tenth_factor, 5) + " sigma (Rayleigh), expected maximum in " + storm +
-        " (response/extremes.hpp). Amplitudes in m or rad.\n\n" +
+        " (response/extremes.hpp). Amplitudes in m or rad. The RAO tables cover " +
+        format_g(two_pi / t.omega.back(), 4) + "-" + format_g(two_pi / t.omega.front(), 4) +
+        " s: the part of each sea state's wave variance outside them is left out (statistics.csv, wave_variance_fraction; "
+        "lowest here " + format_g(lowest_fraction, 3) + ").\n\n" +
         markdown_table({"sea state", "heading [deg]", "response", "significant", "1/10", "expected maximum"}, table) +
         "\nMean drift force F_mean = 2 integral D(omega) S(omega) d omega with D per zeta_A^2 (the factor 2: "
         "zeta_A^2 = 2 S d omega), long-crested at the mean heading:\n\n" +

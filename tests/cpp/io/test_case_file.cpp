@@ -277,17 +277,17 @@ TEST(CaseFile, HydrodynamicsAndStatisticsKeys) {
   EXPECT_FALSE(parse_case(std::string(minimal) + "[outputs]\nformats = [\"csv\"]\n", "case.toml").outputs.netcdf);
   // Every new key: unknown, wrong type, missing unit, out of range, NaN; each names the key and its line.
   const std::string m(minimal);
-  expect_error(m + edit(hydro, "\"classical\"", "\"fem\""), 22, "hydrodynamics.method [-] must be galerkin or classical, got fem");
-  expect_error(m + edit(hydro, "modes = 12", "modes = -1"), 23, "hydrodynamics.modes [-] must be an integer in [0, 96], got -1");
-  expect_error(m + edit(hydro, "modes = 12", "modes = 200"), 23, "hydrodynamics.modes [-] must be an integer in [0, 96]");
-  expect_error(m + edit(hydro, "modes = 12", "modes = 2.5"), 23, "hydrodynamics.modes must be an integer, got a number");
-  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = 0.5"), 24, "hydrodynamics.tolerance [-] must be in");
-  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = nan"), 24, "hydrodynamics.tolerance [-] must be in");
-  expect_error(m + edit(hydro, "modes = 12", "modez = 12"), 23, "unknown key hydrodynamics.modez");
-  expect_error(m + "[seas]\nstorm_duration = 3.0\n", 22, "seas.storm_duration needs a unit: write storm_duration_s");
-  expect_error(m + "[seas]\nstorm_duration_h = -3.0\n", 22, "seas.storm_duration_h [h] must be > 0");
-  expect_error(m + "[seas]\nstorm_duration_h = nan\n", 22, "seas.storm_duration_h [h] must be > 0");
-  expect_error(m + "[seas]\nstorm_duration_days = 1.0\n", 22, "'days' is not a unit for storm_duration");
+  expect_error(m + edit(hydro, "\"classical\"", "\"fem\""), 21, "hydrodynamics.method [-] must be galerkin or classical, got fem");
+  expect_error(m + edit(hydro, "modes = 12", "modes = -1"), 22, "hydrodynamics.modes [-] must be an integer in [0, 96], got -1");
+  expect_error(m + edit(hydro, "modes = 12", "modes = 200"), 22, "hydrodynamics.modes [-] must be an integer in [0, 96]");
+  expect_error(m + edit(hydro, "modes = 12", "modes = 2.5"), 22, "hydrodynamics.modes must be an integer, got a number");
+  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = 0.5"), 23, "hydrodynamics.tolerance [-] must be in");
+  expect_error(m + edit(hydro, "tolerance = 1e-4", "tolerance = nan"), 23, "hydrodynamics.tolerance [-] must be in");
+  expect_error(m + edit(hydro, "modes = 12", "modez = 12"), 22, "unknown key hydrodynamics.modez");
+  expect_error(m + "[seas]\nstorm_duration = 3.0\n", 21, "seas.storm_duration needs a unit: write storm_duration_s");
+  expect_error(m + "[seas]\nstorm_duration_h = -3.0\n", 21, "seas.storm_duration_h [h] must be > 0");
+  expect_error(m + "[seas]\nstorm_duration_h = nan\n", 21, "seas.storm_duration_h [h] must be > 0");
+  expect_error(m + "[seas]\nstorm_duration_days = 1.0\n", 21, "'days' is not a unit for storm_duration");
 }
 
 TEST(CaseFile, SyntaxErrorsAndFiles) {

@@ -147,7 +147,7 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
   EXPECT_EQ(nc.shape("drift_coefficient"), (Shape{{"heading", 2}, {"omega", 36}}));
   EXPECT_EQ(nc.shape("significant_amplitude"), (Shape{{"sea_state", 5}, {"heading", 2}, {"response", 3}}));
   EXPECT_EQ(nc.shape("mean_drift_force"), (Shape{{"sea_state", 5}, {"heading", 2}}));
-  EXPECT_EQ(nc.read_strings("response"), (std::vector<std::string>{"surge", "heave", "pitch"}));
+  EXPECT_EQ(nc.read_strings("response"), (std::vector<std::string>{"horizontal", "heave", "rotation"}));
   const auto heading = nc.read("heading"), width = nc.read("loaded_width");
   ASSERT_EQ(heading.size(), 2u);
   EXPECT_EQ(heading[0], 0.0);
@@ -155,8 +155,8 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
   EXPECT_TRUE(near_relative(width[0], 130.0, 1e-14));
   EXPECT_TRUE(near_relative(width[1], 260.0, 1e-14));
   const auto period = nc.read("period");
-  EXPECT_DOUBLE_EQ(period.front(), 6.5);
-  EXPECT_DOUBLE_EQ(period.back(), 24.0);
+  EXPECT_DOUBLE_EQ(period.front(), 24.0);  // along increasing omega
+  EXPECT_DOUBLE_EQ(period.back(), 6.5);
   // results.json keeps working and says how the RAOs were obtained.
   const auto json = nlohmann::json::parse(read_text(run.out / "results.json"));
   EXPECT_NE(json["stages"]["hydrodynamics"]["method"].get<std::string>().find("2-D strip results applied through loaded width l"),
@@ -278,13 +278,12 @@ TEST(RunMainJob, LongAndShortWaveLimits) {
   const auto tables = strip_hydrodynamics(c);
   // omega increasing: 1200, 600, 300, 4, 3 s.
   for (const auto& h : tables.headings) {
-    double previous = INFINITY;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double error = std::abs(std::abs(h.rao[1][k]) - 1.0);
-      EXPECT_LT(error, previous) << "heave RAO converges to 1 as the period grows";
-      previous = error;
-    }
-    EXPECT_LT(previous, 2e-3) << h.heading;
+    // 300, 600, 1200 s: the error falls like omega^2 (a factor 4 per halving of omega).
+    const double e300 = std::abs(std::abs(h.rao[1][2]) - 1.0), e600 = std::abs(std::abs(h.rao[1][1]) - 1.0),
+                 e1200 = std::abs(std::abs(h.rao[1][0]) - 1.0);
+    EXPECT_NEAR(e300 / e600, 4.0, 0.2) << h.heading;
+    EXPECT_NEAR(e600 / e1200, 4.0, 0.2) << h.heading;
+    EXPECT_LT(e1200, 1e-5) << h.heading;
     for (std::size_t k = 3; k < 5; ++k) {
       EXPECT_NEAR(h.drift_coefficient[k], 1.0, 0.02) << "T = " << two_pi / tables.omega[k];
       EXPECT_NEAR(h.drift_force[k] / h.drift_force_fixed[k], 1.0, 0.02);
