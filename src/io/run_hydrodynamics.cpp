@@ -47,6 +47,7 @@ struct StripResult {
   HydrodynamicTables tables;
   std::vector<StripSection> sections;
   std::vector<double> period;  ///< [s], on tables.omega
+  double structure_mass = 0.0;  ///< [kg]
 };
 
 StripResult compute_strip(const Case& c) {
@@ -252,12 +253,18 @@ class HydrodynamicsStage : public Stage {
     out.figures.push_back({"drift_coefficients.png", {drift_panel}});
 
     // Summary.
+    std::string displaced;
+    for (std::size_t i = 0; i < nh; ++i)
+      displaced += std::string(i ? " and " : "") +
+                   format_g(c.environment.rho * strip.sections[i].breadth * strip.sections[i].dataset.body.draft *
+                                t.headings[i].loaded_width / 1e3, 4) + " t";
     std::string md = t.method + ". Sections: ";
     for (std::size_t i = 0; i < nh; ++i)
       md += std::string(i ? "; " : "") + format_g(t.headings[i].heading * rad_to_deg, 4) + " deg: breadth B = " +
             format_g(strip.sections[i].breadth, 6) + " m along the waves, loaded width l = " +
             format_g(t.headings[i].loaded_width, 6) + " m";
-    md += ". Mass, KG and radius of gyration per unit l from the hydrostatics; restoring of the section's waterplane "
+    md += ". Mass (" + format_g(strip.structure_mass / 1e3, 7) + " t; the sections displace " + displaced +
+          "), KG and radius of gyration per unit l from the hydrostatics; restoring of the section's waterplane "
           "(rho g B l, eq. 5.1)" + std::string(c.mooring ? "; mooring stiffness / l in the horizontal mode" : "") +
           ". Solver: up to " + std::to_string(max_modes) + " modes, tolerance " + format_g(c.hydrodynamics.tolerance, 3) +
           ". Phases and every frequency in `hydrodynamics.csv` and `results.nc`.\n\n";

@@ -267,9 +267,9 @@ TEST(RunMainJob, RunEqualsADirectSolverCallForTheSameSection) {
   EXPECT_TRUE(near_relative(beam.drift_coefficient[k], ds.drift_force[0] / (n * 1000.0 * 9.8), 1e-12));
 }
 
-// Physical limits inside the run: long waves lift the body with the sea (heave RAO -> 1, horizontal motion
-// -> the water particle excursion 1 / tanh(kh) of a free body); short waves are reflected as by a fixed wall
-// (the drift coefficient of the floating body -> that of the fixed body -> 1).
+// Physical limits inside the run: long waves lift the body with the sea (heave RAO -> 1, the section's
+// restoring matching its exciting force); short waves are reflected as by a fixed wall (the drift coefficient
+// of the floating body -> that of the fixed body -> 1, total reflection).
 TEST(RunMainJob, LongAndShortWaveLimits) {
   std::string text(builtin_case_text());
   const std::string grid = "periods_s = \"6.5:24.0:0.5\"";
@@ -285,8 +285,8 @@ TEST(RunMainJob, LongAndShortWaveLimits) {
     EXPECT_NEAR(e600 / e1200, 4.0, 0.2) << h.heading;
     EXPECT_LT(e1200, 1e-5) << h.heading;
     for (std::size_t k = 3; k < 5; ++k) {
-      EXPECT_NEAR(h.drift_coefficient[k], 1.0, 0.02) << "T = " << two_pi / tables.omega[k];
-      EXPECT_NEAR(h.drift_force[k] / h.drift_force_fixed[k], 1.0, 0.02);
+      EXPECT_NEAR(h.drift_coefficient[k], 1.0, 1e-3) << "T = " << two_pi / tables.omega[k];
+      EXPECT_NEAR(h.drift_force[k] / h.drift_force_fixed[k], 1.0, 1e-3);
     }
   }
 }
