@@ -68,7 +68,7 @@ void add_run_command(CLI::App& root, std::vector<Command>& commands) {
       "about both axes, natural periods; (2) hydrodynamics: RAOs (surge/sway, heave, pitch/roll per unit wave "
       "amplitude, m/m and rad/m, with phases) and mean drift coefficients over the regular-wave periods [s] in head, "
       "beam and following seas, from the 2-D region-matching solver applied through the loaded width l [m] "
-      "(Nagasaki 1982; a 3-D solver can replace this stage); (3) slow drift: with a mooring and drift tables; "
+      "(Nagasaki 1982; a 3-D solver can replace this stage); (3) slow drift: with a mooring, from the case's drift tables or the hydrodynamics stage's; "
       "(4) statistics: significant, 1/10 and expected-maximum amplitudes [m, rad] and mean drift force [N] in each "
       "sea state (long- or short-crested), long-term exceedance over a scatter diagram.");
   app->add_option("case", o->case_file, "case file (TOML); none: the built-in semi-submersible");

@@ -4,7 +4,7 @@
 //
 // Stages: hydrostatics (always); hydrodynamics (RAOs and mean drift coefficients per heading, from the 2-D
 // region-matching solver applied to the 3-D body through the loaded width l of each heading, Nagasaki 1982
-// eqs. 3.4-3.5 and 5.1); slow drift (when the case gives drift coefficients and a mooring); statistics
+// eqs. 3.4-3.5 and 5.1); slow drift (with a mooring: from the case's drift tables, or else the hydrodynamics stage's); statistics
 // (short-term motion and drift-force statistics in the sea states, long-term over a scatter diagram).
 // Stages hand results to later stages through a RunContext: the hydrodynamics stage leaves a generic
 // per-heading table of transfer functions and drift coefficients (HydrodynamicTables) that the statistics
