@@ -58,6 +58,7 @@ StripResult compute_strip(const Case& c) {
   const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
   const auto& st = report.stability;
   StripResult out;
+  out.structure_mass = st.mass;
   const std::vector<double> periods = c.seas.regular_periods.empty() ? default_periods() : c.seas.regular_periods;
   out.period.assign(periods.rbegin(), periods.rend());  // decreasing period: increasing omega
   std::vector<double> omega;

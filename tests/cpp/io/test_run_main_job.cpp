@@ -163,6 +163,9 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
             std::string::npos);
   EXPECT_EQ(json["stages"]["statistics"]["responses"].size(), 5u * 2u * 3u);
   EXPECT_NE(run.report.summary_markdown.find("a 3-D solver can replace this stage"), std::string::npos);
+  // The mass the sections carry is the weights' (1,071,658 t), beside what the sections displace.
+  EXPECT_NE(run.report.summary_markdown.find("Mass (1071658 t; the sections displace 1.511e6 t and 1.511e6 t)"),
+            std::string::npos);
   for (const char* fig : {"raos.png", "drift_coefficients.png", "response_spectra.png"})
     EXPECT_NE(std::find(run.rendered.begin(), run.rendered.end(), fig), run.rendered.end()) << fig;
 }
