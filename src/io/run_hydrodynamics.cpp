@@ -48,6 +48,7 @@ struct StripResult {
   std::vector<StripSection> sections;
   std::vector<double> period;  ///< [s], on tables.omega
   double structure_mass = 0.0;  ///< [kg]
+  hydro::Hydrostatics structure_hydrostatics;  ///< the 3-D body's, to compare the strip's restoring with
 };
 
 StripResult compute_strip(const Case& c) {
@@ -59,6 +60,7 @@ StripResult compute_strip(const Case& c) {
   const auto& st = report.stability;
   StripResult out;
   out.structure_mass = st.mass;
+  out.structure_hydrostatics = report.hydrostatics;
   const std::vector<double> periods = c.seas.regular_periods.empty() ? default_periods() : c.seas.regular_periods;
   out.period.assign(periods.rbegin(), periods.rend());  // decreasing period: increasing omega
   std::vector<double> omega;
@@ -269,6 +271,26 @@ class HydrodynamicsStage : public Stage {
           "(rho g B l, eq. 5.1)" + std::string(c.mooring ? "; mooring stiffness / l in the horizontal mode" : "") +
           ". Solver: up to " + std::to_string(max_modes) + " modes, tolerance " + format_g(c.hydrodynamics.tolerance, 3) +
           ". Phases and every frequency in `hydrodynamics.csv` and `results.nc`.\n\n";
+    // The strip's restoring is a surface-piercing box's: its waterplane (B l) and its second moment (l B^3 / 12)
+    // against the structure's, whose waterplane may be columns only.
+    nlohmann::json restoring = nlohmann::json::array();
+    const auto& hs3 = strip.structure_hydrostatics;
+    md += "Restoring of the strip against the structure's own waterplane: ";
+    for (std::size_t i = 0; i < nh; ++i) {
+      const double b = strip.sections[i].breadth, l = t.headings[i].loaded_width;
+      const double area = b * l, second_moment = l * b * b * b / 12.0;
+      const bool beam = is_beam(t.headings[i].heading);
+      const double structure_moment = beam ? hs3.inertia_transverse : hs3.inertia_longitudinal;
+      md += std::string(i ? "; " : "") + format_g(t.headings[i].heading * rad_to_deg, 4) + " deg: area " +
+            format_g(area, 4) + " vs " + format_g(hs3.waterplane_area, 4) + " m^2, second moment " +
+            format_g(second_moment, 4) + " vs " + format_g(structure_moment, 4) + " m^4 (" + (beam ? "I_T" : "I_L") + ")";
+      restoring.push_back({{"heading_deg", t.headings[i].heading * rad_to_deg}, {"section_waterplane_area", area},
+                           {"structure_waterplane_area", hs3.waterplane_area}, {"section_second_moment", second_moment},
+                           {"structure_second_moment", structure_moment}});
+    }
+    md += ". Where they differ, the heave and rotation natural periods, and near them the RAOs and the floating "
+          "section's drift force, are the box section's, not the structure's (the paper's 2-D approach; a 3-D solver "
+          "or measured RAOs remove this).\n\n";
     std::vector<std::vector<std::string>> table;
     for (const std::size_t k : summary_rows(strip.period))
       for (const auto& h : t.headings)
@@ -281,6 +303,7 @@ class HydrodynamicsStage : public Stage {
     out.summary_markdown = md;
 
     nlohmann::json json = {{"method", t.method},
+                           {"restoring_comparison", restoring},
                            {"headings", headings},
                            {"period", strip.period},
                            {"omega", t.omega},

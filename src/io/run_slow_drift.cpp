@@ -24,7 +24,11 @@ class SlowDriftStage : public Stage {
 
   // Without drift tables in the case, the hydrodynamics stage's drift coefficients (when it ran).
   [[nodiscard]] std::string skip_reason(const Case& c, const RunContext& context) const override {
-    if (c.drift.empty() && context.hydrodynamics && c.mooring && !c.seas.sea_states.empty()) return {};
+    if (c.drift.empty() && context.hydrodynamics) {
+      if (!c.mooring)
+        return "the case gives no mooring ([structure.mooring]); the mean drift forces are in the statistics stage";
+      if (!c.seas.sea_states.empty()) return {};
+    }
     return skip_reason(c);
   }
   [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder, RunContext& context) const override {

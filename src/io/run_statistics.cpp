@@ -153,6 +153,15 @@ class StatisticsStage : public Stage {
     const std::size_t ns = c.seas.sea_states.size(), nh = t.headings.size(), nr = names.size();
     std::vector<double> sig(ns * nh * nr, std::nan("")), tenth = sig, largest = sig, sigma = sig, tz = sig, fraction = sig;
     std::vector<double> drift(ns * nh), drift_outside(ns * nh);
+    // Short-term exceedance of the maxima, Q(eta) at eta = x / sigma = 0, 0.1, .., 6 (Cartwright & Longuet-Higgins with
+    // each response's bandwidth epsilon; epsilon = 0 is Rayleigh).
+    const auto eta = linspace(0.0, 6.0, 61);
+    std::vector<double> exceedance(ns * nh * nr * eta.size(), std::nan("")), width(ns * nh * nr, std::nan(""));
+    std::vector<std::vector<double>> exceedance_rows;
+    std::vector<FigurePanel> exceedance_panels;
+    for (const auto& h : t.headings)
+      exceedance_panels.push_back({"Short-term exceedance of the maxima at " + format_g(h.heading * rad_to_deg, 4) + " deg",
+                                   "amplitude [m or rad]", "Q [-]", {}, true});
 
     std::vector<std::vector<double>> rows, drift_rows;
     std::vector<std::vector<std::string>> table, drift_table;
@@ -187,6 +196,18 @@ class StatisticsStage : public Stage {
                                {"one_tenth_amplitude", tenth[at]}, {"expected_maximum", largest[at]},
                                {"zero_crossing_period", st.zero_crossing_period ? nlohmann::json(*st.zero_crossing_period) : nlohmann::json()},
                                {"wave_variance_fraction", fraction[at]}});
+        width[at] = st.bandwidth.value_or(0.0);
+        std::vector<double> x, q;
+        for (std::size_t j = 0; j < eta.size(); ++j) {
+          const double value = response::maxima_exceedance(eta[j], width[at]);
+          exceedance[at * eta.size() + j] = value;
+          x.push_back(eta[j] * st.sigma);
+          q.push_back(value);
+          exceedance_rows.push_back({static_cast<double>(s), r.heading * rad_to_deg, static_cast<double>(r.slot), width[at],
+                                     eta[j], x.back(), value});
+        }
+        if (names[r.slot] == "heave")
+          exceedance_panels[r.heading_index].series.push_back({state.name + " heave", std::move(x), std::move(q)});
         if (r.heading_index == 0 && names[r.slot] == "heave") {
           const auto rs = response::response_spectrum(*r.rao, *spectrum, r.heading, *spreading, spectrum_omega, options);
           spectra_panel.series.push_back({state.name, rs.omega, rs.density});
@@ -225,8 +246,15 @@ class StatisticsStage : public Stage {
                             csv_table({"sea_state", "hs_m", "period_s", "heading_deg", "mean_drift_force_n",
                                        "energy_fraction_outside"},
                                       drift_rows, "F_mean = 2 integral D(omega) S(omega) d omega, D per zeta_A^2 (long-crested)"));
+      if (ns > 0) write_file_atomically(folder / "short_term_exceedance.csv",
+                            csv_table({"sea_state", "heading_deg", "response", "bandwidth", "eta", "amplitude", "exceedance"},
+                                      exceedance_rows,
+                                      "Q = probability that a maximum of the response exceeds amplitude = eta sigma "
+                                      "(Cartwright & Longuet-Higgins 1956 with the response's bandwidth; 0 = Rayleigh); "
+                                      "response numbered as in statistics.csv"));
       out.files.push_back("statistics.csv");
       out.files.push_back("mean_drift.csv");
+      if (ns > 0) out.files.push_back("short_term_exceedance.csv");
     }
 
     // NetCDF: sea_state x heading x response.
@@ -256,6 +284,11 @@ class StatisticsStage : public Stage {
       nc.add_variable("one_tenth_amplitude", dims, tenth, {{"units", "m or rad"}, {"long_name", "mean of the highest 1/10 amplitudes (Rayleigh)"}});
       nc.add_variable("expected_maximum", dims, largest, {{"units", "m or rad"}, {"long_name", "expected largest amplitude in " + storm}});
       nc.add_variable("zero_crossing_period", dims, tz, {{"units", "s"}});
+      nc.add_variable("response_bandwidth", dims, width, {{"units", "1"}, {"long_name", "spectral width epsilon"}});
+      nc.add_dimension("eta", eta.size());
+      nc.add_variable("eta", {"eta"}, eta, {{"units", "1"}, {"long_name", "amplitude / response_sigma"}});
+      nc.add_variable("short_term_exceedance", {"sea_state", "heading", "response", "eta"}, exceedance,
+                      {{"units", "1"}, {"long_name", "probability that a maximum exceeds eta sigma (Cartwright & Longuet-Higgins)"}});
       nc.add_variable("mean_drift_force", {"sea_state", "heading"}, drift,
                       {{"units", "N"}, {"long_name", "F_mean = 2 integral D S d omega, long-crested"}});
     }
@@ -314,6 +347,7 @@ class StatisticsStage : public Stage {
     }
 
     out.figures.push_back({"response_spectra.png", {spectra_panel}});
+    if (ns > 0) out.figures.push_back({"short_term_exceedance.png", exceedance_panels});
     for (auto& f : long_figures) out.figures.push_back(std::move(f));
     out.summary_markdown =
         std::string(lc ? "Long-crested seas at each heading" : "Short-crested seas (" + c.seas.spreading + " spreading)") +
@@ -324,6 +358,9 @@ class StatisticsStage : public Stage {
         " s: the part of each sea state's wave variance outside them is left out (statistics.csv, wave_variance_fraction; "
         "lowest here " + format_g(lowest_fraction, 3) + ").\n\n" +
         markdown_table({"sea state", "heading [deg]", "response", "significant", "1/10", "expected maximum"}, table) +
+        "\nShort-term exceedance curves of the maxima, Q(x) per maximum with each response's bandwidth (Cartwright & "
+        "Longuet-Higgins 1956): `short_term_exceedance.csv`, `short_term_exceedance.png`, results.nc "
+        "`short_term_exceedance`.\n" +
         "\nMean drift force F_mean = 2 integral D(omega) S(omega) d omega with D per zeta_A^2 (the factor 2: "
         "zeta_A^2 = 2 S d omega), long-crested at the mean heading:\n\n" +
         markdown_table({"sea state", "heading [deg]", "mean drift force [kN]", "spectrum energy outside the D table"}, drift_table) +

@@ -44,7 +44,7 @@ TEST(Run, BuiltinCaseWritesItsFolder) {
                      }};
   const Case c = builtin_case();
   const auto report = run_case(c, options);
-  EXPECT_EQ(rendered, 4);  // hydrostatic curves, RAOs, drift coefficients, response spectra
+  EXPECT_EQ(rendered, 5);  // hydrostatic curves, RAOs, drift coefficients, response spectra, short-term exceedance
   for (const char* name : {"summary.md", "results.json", "hydrostatics.csv", "hydrostatic_parts.csv",
                            "hydrostatic_curves.csv", "hydrostatic_curves.png"})
     EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
@@ -52,10 +52,10 @@ TEST(Run, BuiltinCaseWritesItsFolder) {
   std::vector<std::string> siblings;
   for (const auto& e : std::filesystem::directory_iterator(parent)) siblings.push_back(e.path().filename().string());
   EXPECT_EQ(siblings, std::vector<std::string>{"results"});
-  // Stages: hydrostatics, hydrodynamics and statistics ran; slow drift (no drift tables in this case) says why not.
+  // Stages: hydrostatics, hydrodynamics and statistics ran; slow drift (no mooring in this case) says why not.
   ASSERT_EQ(report.stages.size(), 3u);
   ASSERT_EQ(report.skipped.size(), 1u);
-  EXPECT_NE(report.skipped[0].second.find("no drift coefficients"), std::string::npos);
+  EXPECT_NE(report.skipped[0].second.find("no mooring"), std::string::npos);
 
   // results.json holds the same numbers as the hydrostatic report.
   const auto json = nlohmann::json::parse(read_text(out / "results.json"));

@@ -133,13 +133,14 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
   const auto& run = default_run();
   for (const char* name : {"summary.md", "results.json", "results.nc", "hydrostatics.csv", "hydrodynamics.csv",
                            "statistics.csv", "mean_drift.csv", "raos.png", "drift_coefficients.png",
-                           "response_spectra.png", "hydrostatic_curves.png"})
+                           "response_spectra.png", "hydrostatic_curves.png", "short_term_exceedance.csv",
+                           "short_term_exceedance.png"})
     EXPECT_TRUE(std::filesystem::exists(run.out / name)) << name;
   std::vector<std::string> ids;
   for (const auto& s : run.report.stages) ids.push_back(s.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"hydrostatics", "hydrodynamics", "statistics"}));
   ASSERT_EQ(run.report.skipped.size(), 1u);  // slow drift: the built-in case has no mooring and drift tables
-  EXPECT_NE(run.report.skipped[0].second.find("no drift coefficients"), std::string::npos);
+  EXPECT_NE(run.report.skipped[0].second.find("no mooring"), std::string::npos);
   // The NetCDF file reads back with the documented dimensions.
   const NetcdfFile nc(run.out / "results.nc");
   using Shape = std::vector<std::pair<std::string, std::size_t>>;
@@ -166,8 +167,26 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
   // The mass the sections carry is the weights' (1,071,658 t), beside what the sections displace.
   EXPECT_NE(run.report.summary_markdown.find("Mass (1071658 t; the sections displace 1.511e6 t and 1.511e6 t)"),
             std::string::npos);
-  for (const char* fig : {"raos.png", "drift_coefficients.png", "response_spectra.png"})
+  for (const char* fig : {"raos.png", "drift_coefficients.png", "response_spectra.png", "short_term_exceedance.png"})
     EXPECT_NE(std::find(run.rendered.begin(), run.rendered.end(), fig), run.rendered.end()) << fig;
+}
+
+// The short-term exceedance curves are those of Cartwright & Longuet-Higgins for each response's bandwidth: at eta = 0
+// Q is the share of positive maxima, (1 + sqrt(1 - eps^2)) / 2; far out it tends to sqrt(1 - eps^2) exp(-eta^2/2).
+TEST(RunMainJob, ShortTermExceedanceCurvesFollowTheMaximaDistribution) {
+  const auto& run = default_run();
+  const NetcdfFile nc(run.out / "results.nc");
+  using Shape = std::vector<std::pair<std::string, std::size_t>>;
+  ASSERT_EQ(nc.shape("short_term_exceedance"), (Shape{{"sea_state", 5}, {"heading", 2}, {"response", 3}, {"eta", 61}}));
+  const auto q = nc.read("short_term_exceedance"), eps = nc.read("response_bandwidth"), eta = nc.read("eta");
+  ASSERT_EQ(eps.size(), 30u);
+  for (std::size_t r = 0; r < eps.size(); ++r) {
+    ASSERT_TRUE(eps[r] >= 0.0 && eps[r] < 1.0) << r;
+    const double root = std::sqrt(1.0 - eps[r] * eps[r]);
+    EXPECT_NEAR(q[r * 61], 0.5 * (1.0 + root), 1e-12) << r;
+    EXPECT_TRUE(near_relative(q[r * 61 + 60], root * std::exp(-0.5 * eta[60] * eta[60]), 1e-6)) << r;
+    for (std::size_t j = 1; j < 61; ++j) EXPECT_LE(q[r * 61 + j], q[r * 61 + j - 1]) << r << " " << j;
+  }
 }
 
 TEST(RunMainJob, SummaryNumbersAreTheMachineReadableOnes) {
