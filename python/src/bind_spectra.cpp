@@ -175,8 +175,12 @@ void bind_spectra(nb::module_& m) {
             new (self) TabulatedSpectrum(to_vector(omega), to_vector(density), tail);
           },
           "omega"_a, "density"_a, "tail_exponent"_a.none() = nb::none())
-      .def_prop_ro("omega", [](const TabulatedSpectrum& t) { return to_numpy(t.omega()); })
-      .def_prop_ro("values", [](const TabulatedSpectrum& t) { return to_numpy(t.values()); });
+      // Copies as numpy arrays: an ndarray returned under def_prop_ro's reference_internal policy
+      // is refused by nanobind, a cast object owns its data.
+      .def_prop_ro("omega", [](const TabulatedSpectrum& t) { return nb::cast(to_numpy(t.omega())); },
+                   "the table's angular frequencies [rad/s] (a copy)")
+      .def_prop_ro("values", [](const TabulatedSpectrum& t) { return nb::cast(to_numpy(t.values())); },
+                   "the table's densities [m^2 s/rad] (a copy)");
   m.def(
       "parameters_from_table",
       [](nb::handle omega, nb::handle density, std::optional<double> tail) {

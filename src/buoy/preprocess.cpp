@@ -37,7 +37,7 @@ std::vector<double> integrate_heave_acceleration(std::span<const double> acceler
   return heave;
 }
 
-EarthSlopes gimbal_slopes(std::span<const double> a, std::span<const double> b, std::span<const double> heading,
+Slopes gimbal_slopes(std::span<const double> a, std::span<const double> b, std::span<const double> heading,
                           const GimbalCalibration& c) {
   check::finite(c.gain_a, "gain_a", "rad/unit");
   check::finite(c.gain_b, "gain_b", "rad/unit");
@@ -51,19 +51,17 @@ EarthSlopes gimbal_slopes(std::span<const double> a, std::span<const double> b, 
   check::all_finite(a, "potentiometer_a", "unit");
   check::all_finite(b, "potentiometer_b", "unit");
   check::all_finite(heading, "heading", "rad");
-  EarthSlopes out;
-  out.east.resize(a.size());
-  out.north.resize(a.size());
+  // The potentiometers give the tilts about the buoy's axes; the rotation to the earth frame by the
+  // true heading psi + declination is the one of buoy-frame tilts (buoy_records.hpp).
+  std::vector<double> tilt_x(a.size()), tilt_y(a.size()), psi(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const double tilt_a = c.gain_a * (a[i] - c.offset_a), tilt_b = c.gain_b * (b[i] - c.offset_b);
-    if (!(std::abs(tilt_a) < 0.5 * pi && std::abs(tilt_b) < 0.5 * pi))
-      check::fail("gimbal tilt", "rad", "in (-pi/2, pi/2)", std::abs(tilt_a) > std::abs(tilt_b) ? tilt_a : tilt_b);
-    const double sx = std::tan(tilt_a), sy = std::tan(tilt_b);
-    const double psi = heading[i] + c.declination;
-    out.east[i] = sx * std::cos(psi) + sy * std::sin(psi);
-    out.north[i] = -sx * std::sin(psi) + sy * std::cos(psi);
+    tilt_x[i] = c.gain_a * (a[i] - c.offset_a);
+    tilt_y[i] = c.gain_b * (b[i] - c.offset_b);
+    if (!(std::abs(tilt_x[i]) < 0.5 * pi && std::abs(tilt_y[i]) < 0.5 * pi))
+      check::fail("gimbal tilt", "rad", "in (-pi/2, pi/2)", std::abs(tilt_x[i]) > std::abs(tilt_y[i]) ? tilt_x[i] : tilt_y[i]);
+    psi[i] = heading[i] + c.declination;
   }
-  return out;
+  return earth_frame_slopes(tilt_x, tilt_y, psi);
 }
 
 void apply_gimbal(Record& r, const GimbalCalibration& c) {
@@ -73,7 +71,7 @@ void apply_gimbal(Record& r, const GimbalCalibration& c) {
                             "' (potentiometers a, b and the compass heading [deg])");
   std::vector<double> heading = r.auxiliary.at("heading_deg");
   for (double& h : heading) h *= deg_to_rad;
-  EarthSlopes s = gimbal_slopes(r.auxiliary.at("gimbal_a"), r.auxiliary.at("gimbal_b"), heading, c);
+  Slopes s = gimbal_slopes(r.auxiliary.at("gimbal_a"), r.auxiliary.at("gimbal_b"), heading, c);
   r.channels.push_back({ChannelKind::slope_x, 0.0, 0.0, 0.0, 0.0, "slope_x"});
   r.samples.push_back(std::move(s.east));
   r.channels.push_back({ChannelKind::slope_y, 0.0, 0.0, 0.0, 0.0, "slope_y"});

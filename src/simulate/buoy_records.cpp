@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <random>
+#include "nami/simulate/random.hpp"
 
 #include "nami/buoy/buoy_records.hpp"
 #include "nami/core/check.hpp"
@@ -16,20 +16,6 @@ namespace nami::simulate {
 namespace {
 
 using complex = std::complex<double>;
-
-// Reproducible normal deviates (mt19937_64 bits mapped by hand, Box-Muller), one stream per channel.
-class Noise {
- public:
-  Noise(std::uint64_t seed, std::size_t channel) : engine_(seed ^ (0x9E3779B97F4A7C15ULL * (channel + 1))) {}
-  double operator()() {
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2);
-  }
-
- private:
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  std::mt19937_64 engine_;
-};
 
 // A sensor whose transfer function is multiplied by the response R(omega) of the buoy carrying it.
 using Response = std::complex<double> (*)(const buoy::BuoyMotionModel&, double, const Environment&);
@@ -215,9 +201,9 @@ InstrumentRecord simulate_instrument(const WaveComponents& sea, const Instrument
     }
     ch.specification = found->second;
     const ChannelSpecification& s = ch.specification;
-    Noise noise(o.noise_seed, c);
+    SeededRandom noise = SeededRandom::stream(o.noise_seed, c);
     for (double& v : ch.values) {
-      if (s.noise > 0.0) v += s.noise * noise();
+      if (s.noise > 0.0) v += s.noise * noise.normal();
       if (ch.name == "heading") v = wrap_pi(v);  // a compass reads within (-180, 180] deg
       if (v < s.range_min || v > s.range_max) {
         v = std::clamp(v, s.range_min, s.range_max);

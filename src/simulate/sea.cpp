@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
+#include "nami/simulate/random.hpp"
 
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
@@ -26,21 +26,6 @@ std::size_t fast_fft_size(std::size_t minimum) {
     if (m == 1) return n;
   }
 }
-
-// Reproducible random numbers on every platform: mt19937_64 bits mapped by hand (the standard
-// distributions' algorithms are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double normal() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 void validate(const SeaOptions& o) {
   check::positive(o.duration, "duration", "s");
@@ -109,7 +94,7 @@ WaveComponents discretise(const spectra::Spectrum& spectrum, const spectra::Spre
 
   std::vector<double> relative;
   for (double d : options.directions) relative.push_back(d - mean_direction);
-  Random random(options.seed);
+  SeededRandom random(options.seed);
   for (std::size_t j = 1; j < sea.fft_size / 2; ++j) {
     const double omega = static_cast<double>(j) * d_omega;
     if (omega < lo || omega > hi) continue;

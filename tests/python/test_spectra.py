@@ -76,3 +76,18 @@ def test_bad_input():
     with pytest.raises(ValueError, match="period definition"):
         spectra.issc(1.0, 8.0, "average")
     assert issubclass(nami.InvalidArgument, ValueError)
+
+
+def test_tabulated_spectrum_returns_its_table_as_numpy_copies():
+    # Regression: .omega / .values raised nanobind's "reference_internal policy" error.
+    omega = [0.4, 0.6, 0.8, 1.2]
+    density = [0.1, 0.9, 0.5, 0.05]
+    t = spectra.TabulatedSpectrum(omega, density)
+    w, s = t.omega, t.values
+    assert isinstance(w, np.ndarray) and isinstance(s, np.ndarray)
+    assert w.dtype == np.float64 and s.dtype == np.float64
+    np.testing.assert_array_equal(w, omega)
+    np.testing.assert_array_equal(s, density)
+    w[0] = 99.0  # a copy: the spectrum is unchanged
+    assert t.omega[0] == 0.4
+    assert t.density(0.6) == pytest.approx(0.9, rel=1e-12)

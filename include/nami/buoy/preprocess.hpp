@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "nami/buoy/buoy_records.hpp"
 #include "nami/buoy/record.hpp"
 
 namespace nami::buoy {
@@ -26,16 +27,11 @@ struct GimbalCalibration {
   double declination = 0.0;  ///< magnetic declination added to the compass heading [rad], east positive
 };
 
-struct EarthSlopes {
-  std::vector<double> east, north;  ///< d eta/dx, d eta/dy in the geographic frame [-]
-};
-
 /// Slopes from the two gimbal potentiometers rotated from the buoy frame to east / north by the
 /// compass heading psi(t) of the buoy's +y axis (clockwise from magnetic north [rad], varying in
-/// time; the paper sets the compass to read north when +y points north). With psi_true = psi +
-/// declination, the buoy's +y axis points to (sin psi, cos psi) and +x to (cos psi, -sin psi) in
-/// (east, north), so east = s_x cos psi + s_y sin psi and north = -s_x sin psi + s_y cos psi.
-EarthSlopes gimbal_slopes(std::span<const double> potentiometer_a, std::span<const double> potentiometer_b,
+/// time; the paper sets the compass to read north when +y points north): earth_frame_slopes
+/// (buoy_records.hpp) of the tilts gain (v - offset) at the true heading psi + declination.
+Slopes gimbal_slopes(std::span<const double> potentiometer_a, std::span<const double> potentiometer_b,
                           std::span<const double> heading, const GimbalCalibration& calibration);
 
 /// Replaces the auxiliary series gimbal_a, gimbal_b and heading_deg [deg] of a record by slope_x

@@ -2,11 +2,11 @@
 // decay, and recovery within the errors the noise predicts from seeded noisy decays.
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "nami/buoy/free_decay.hpp"
 #include "nami/core/constants.hpp"
+#include "nami/simulate/random.hpp"
 #include "nami_testing.hpp"
 
 namespace nami::buoy {
@@ -14,33 +14,19 @@ namespace {
 
 using testing::near_relative;
 
-// Reproducible normal deviates (mt19937_64 bits mapped by hand, Box-Muller).
-class Normal {
- public:
-  explicit Normal(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2);
-  }
-
- private:
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  std::mt19937_64 engine_;
-};
-
 // The paper's heave decay: T0 = 1.25 s, mu = 1.07 1/s; released from 0.1 m at t = 0.2 s after a
 // held start; sampled at 50 Hz for 2.6 s (the paper fits the first 2.4 s after release).
 struct Decay {
   double t0 = 1.25, mu = 1.07, amplitude = 0.1, offset = 0.02, release = 0.2, dt = 0.02, duration = 2.6;
   [[nodiscard]] double omega1() const { return std::sqrt(std::pow(two_pi / t0, 2) - mu * mu); }
   [[nodiscard]] std::vector<double> record(double noise = 0.0, std::uint64_t seed = 1) const {
-    Normal normal(seed);
+    simulate::SeededRandom random(seed);
     std::vector<double> x;
     for (double t = 0.0; t < duration - 1e-9; t += dt) {
       const double s = t < release ? 0.0 : t - release;
       // Released at rest: x = A e^{-mu s} (cos w1 s + (mu / w1) sin w1 s).
       double v = offset + amplitude * std::exp(-mu * s) * (std::cos(omega1() * s) + mu / omega1() * std::sin(omega1() * s));
-      x.push_back(v + noise * normal());
+      x.push_back(v + noise * random.normal());
     }
     return x;
   }
