@@ -232,7 +232,7 @@ void add_buoy_command(CLI::App& root, std::vector<Command>& commands) {
       "analyze",
       "A directional buoy record (CDIP .nc, Datawell .raw, CSV) to its directional spectrum: quality control, "
       "cross-spectra, a1..b2, D(f, dir) by the chosen estimator. Directions: coming from, clockwise from true north.");
-  app->add_option("record", o->record, "record file: CDIP NetCDF (.nc), Datawell RAW (.raw) or CSV with metadata")->required();
+  app->add_option("record", o->record, "record file: CDIP NetCDF (.nc), Datawell RAW (.raw) or nami record CSV (docs/file_formats.md; what `nami buoy simulate` writes)")->required();
   app->add_option("--input-format", o->input_format, "auto | cdip | datawell-raw | csv")->capture_default_str();
   app->add_option("--wave-record", o->wave_record, "CDIP files: index of the 30-min wave record to analyse")->capture_default_str();
   app->add_option("--instrument", o->instrument, "pressure-gimbal | pitch-roll | displacement | array")->capture_default_str();

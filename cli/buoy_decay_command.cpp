@@ -31,7 +31,7 @@ int run(const Options& o) {
   if (o.mode != "heave" && o.mode != "pitch") check::fail("--mode", "-", "heave or pitch", o.mode);
   if (o.start) check::non_negative(*o.start, "--start-s", "s");
   if (o.end) check::positive(*o.end, "--end-s", "s");
-  const io::InstrumentRecordFile f = io::read_instrument_csv(o.record);
+  const io::RecordFile f = io::read_record_csv(o.record);
   std::size_t column = 0;
   if (!o.column.empty()) {
     column = f.column_index(o.column);

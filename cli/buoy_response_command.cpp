@@ -13,7 +13,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/grid.hpp"
-#include "nami/io/buoy_records_csv.hpp"
+#include "nami/io/record_csv.hpp"
 #include "output.hpp"
 
 namespace nami::cli {
@@ -40,7 +40,7 @@ int run(const Options& o) {
   if (!o.spectrum.empty()) {
     // Correct a spectrum table: omega_rad_s + density_m2_s_per_rad, or freq_hz + density_m2_per_hz
     // (the columns of `nami spectrum --format csv`).
-    const io::InstrumentRecordFile t = io::read_table_csv(o.spectrum);
+    const io::RecordFile t = io::read_table_csv(o.spectrum);
     const bool hz = !t.has_column("omega_rad_s");
     std::vector<double> x = t.data[t.column_index(hz ? "freq_hz" : "omega_rad_s")];
     const std::vector<double>& s = t.data[t.column_index(hz ? "density_m2_per_hz" : "density_m2_s_per_rad")];

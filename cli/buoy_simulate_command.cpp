@@ -13,7 +13,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/direction.hpp"
-#include "nami/io/buoy_records_csv.hpp"
+#include "nami/io/record_csv.hpp"
 #include "nami/simulate/buoy_records.hpp"
 #include "nami/spectra/spreading.hpp"
 #include "output.hpp"

@@ -17,7 +17,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/direction.hpp"
-#include "nami/io/buoy_records_csv.hpp"
+#include "nami/io/record_csv.hpp"
 #include "output.hpp"
 
 namespace nami::cli {
@@ -36,7 +36,7 @@ struct Options {
 };
 
 // The first column with one of these quantities (or names), or "".
-std::string first_of(const io::InstrumentRecordFile& f, std::initializer_list<const char*> keys) {
+std::string first_of(const io::RecordFile& f, std::initializer_list<const char*> keys) {
   for (const char* k : keys)
     if (f.has_column(k)) return k;
   return "";
@@ -50,7 +50,7 @@ struct Channels {
   std::string note;
 };
 
-Channels select_channels(const io::InstrumentRecordFile& f, const Options& o) {
+Channels select_channels(const io::RecordFile& f, const Options& o) {
   Channels c;
   c.elevation_column = o.elevation.empty()
                            ? first_of(f, {"surface_elevation", "elevation", "eta", "heave", "hung_pressure_head", "z"})
@@ -118,7 +118,7 @@ nlohmann::json histogram_json(const buoy::Histogram& h, const char* unit) {
 int run(const Options& o) {
   if (o.format != "text" && o.format != "json" && o.format != "csv")
     check::fail("--format", "-", "text, json or csv", o.format);
-  const io::InstrumentRecordFile f = io::read_instrument_csv(o.record);
+  const io::RecordFile f = io::read_record_csv(o.record);
   const Environment env = record_environment(f, o.depth, o.g);
   const Channels ch = select_channels(f, o);
 

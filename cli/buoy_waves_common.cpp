@@ -7,7 +7,7 @@
 
 namespace nami::cli {
 
-Environment record_environment(const io::InstrumentRecordFile& record, const std::optional<double>& depth,
+Environment record_environment(const io::RecordFile& record, const std::optional<double>& depth,
                                const std::optional<double>& g) {
   Environment env;
   if (record.metadata.count("g_m_s2")) env.g = record.number("g_m_s2");

@@ -9,13 +9,13 @@
 
 #include "nami/buoy/buoy_response.hpp"
 #include "nami/core/environment.hpp"
-#include "nami/io/buoy_records_csv.hpp"
+#include "nami/io/record_csv.hpp"
 
 namespace nami::cli {
 
 /// g, rho and depth: from the flags when given, else from the record's metadata (g_m_s2, rho_kg_m3,
 /// depth_m), else nami's defaults (deep water).
-Environment record_environment(const io::InstrumentRecordFile& record, const std::optional<double>& depth,
+Environment record_environment(const io::RecordFile& record, const std::optional<double>& depth,
                                const std::optional<double>& g);
 
 /// A motion model as JSON with units.

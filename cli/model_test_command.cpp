@@ -35,8 +35,8 @@ hydro::ScaledQuantity quantity_of(const io::RecordColumn& c, const std::string& 
   using hydro::ScaledQuantity;
   for (auto q : {ScaledQuantity::length, ScaledQuantity::angle, ScaledQuantity::force, ScaledQuantity::pressure,
                  ScaledQuantity::velocity, ScaledQuantity::acceleration})
-    if (hydro::dimension_of(q) == c.unit->dimension) return q;
-  throw InvalidArgument(source + ": column " + c.header + ": unit " + std::string(c.unit->symbol) +
+    if (hydro::dimension_of(q) == c.si_unit->dimension) return q;
+  throw InvalidArgument(source + ": column " + c.name + ": unit " + std::string(c.si_unit->symbol) +
                         " is not a length, angle, force, pressure, velocity or acceleration");
 }
 
@@ -47,7 +47,9 @@ struct Loaded {
 };
 
 Loaded load(const std::string& path, const Options& o) {
-  const auto record = io::read_record_csv(path);
+  // The project's record format (io/record_csv.hpp); every column is scaled, so every column needs its unit.
+  const io::RecordFile record = io::read_table_csv(path);
+  io::require_units_and_finite_values(record);
   Loaded l;
   l.test.name = path;
   if (o.period) {
@@ -63,18 +65,24 @@ Loaded load(const std::string& path, const Options& o) {
     }
   }
   check::positive(l.test.period, "period", "s");
-  const auto* time = record.find("time");
-  if (!time || !(time->unit->dimension == units::Dimension{0, 0, 1, 0}))
+  auto find = [&](const std::string& quantity) -> const io::RecordColumn* {
+    for (const auto& c : record.columns)
+      if (c.quantity == quantity) return &c;
+    return nullptr;
+  };
+  const auto* time = find("time");
+  if (!time || !(time->si_unit->dimension == units::Dimension{0, 0, 1, 0}))
     throw InvalidArgument(path + ": a time column (time_s) is required");
-  const auto* wave = record.find(o.wave);
+  const auto* wave = find(o.wave);
   if (!wave) throw InvalidArgument(path + ": no wave column '" + o.wave + "_<unit>' (set --wave)");
-  l.test.time = time->values;
-  l.test.wave = wave->values;
-  l.wave_unit = wave->unit;
+  auto values = [&](const io::RecordColumn* c) { return record.si_values(static_cast<std::size_t>(c - record.columns.data())); };
+  l.test.time = values(time);
+  l.test.wave = values(wave);
+  l.wave_unit = wave->si_unit;
   for (const auto& c : record.columns) {
     if (&c == time || &c == wave) continue;
-    l.test.channels.push_back({c.name, quantity_of(c, path), c.values});
-    l.units.push_back(c.unit);
+    l.test.channels.push_back({c.quantity, quantity_of(c, path), values(&c)});
+    l.units.push_back(c.si_unit);
   }
   return l;
 }
@@ -241,11 +249,11 @@ void add_model_test_command(CLI::App& root, std::vector<Command>& commands) {
   auto o = std::make_shared<Options>();
   auto* app = root.add_subcommand(
       "model-test",
-      "Reduce regular-wave model-test records (CSV: columns with unit suffixes, e.g. time_s, wave_cm, heave_cm, surge_cm, "
+      "Reduce regular-wave model-test records (nami record CSV: columns with unit suffixes, e.g. time_s, wave_cm, heave_cm, surge_cm, "
       "pitch_deg, force_gf; '# period_s = 0.9' sets the period): amplitudes, phases (the paper's eps, lead over the wave), "
       "RAOs, the heave-surge phase by least squares and by the time-shift method (eq. 4.2), C_S and F_S (eqs. 4.3-4.4), "
       "C_D from the mean force (eq. 4.1), and the maxima over the records (Table 10).");
-  app->add_option("records", o->files, "record files (CSV)")->required();
+  app->add_option("records", o->files, "record files (nami record CSV, docs/file_formats.md)")->required();
   app->add_option("--period", o->period, "wave period [s] of every record (default: each file's '# period_s = ...')");
   app->add_option("--wave", o->wave, "name of the wave-gauge column (without its unit suffix)")->capture_default_str();
   app->add_option("--heave", o->heave, "name of the heave column (default: 'heave' if present)");

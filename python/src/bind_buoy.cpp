@@ -333,7 +333,8 @@ void bind_buoy(nb::module_& m) {
   m.def("read_datawell_raw", [](const std::string& path, double rate) { return record_to(io::read_datawell_raw(path, rate)); },
         "path"_a, "sample_rate_hz"_a = 1.28, "Datawell RAW record (heave, north, west [cm]) as elevation, displacement_x, displacement_y [m].");
   m.def("read_csv_record", [](const std::string& path) { return record_to(io::read_csv_record(path)); }, "path"_a,
-        "CSV record with '# key: value' metadata (time_step_s or sample_rate_hz) and channel-kind columns.");
+        "nami record CSV (docs/file_formats.md; as written by simulate_instrument(path=...) and `nami buoy simulate`)\n"
+        "as an analysis record: channel-kind or record-quantity columns (tilts and heading become slopes), SI units.");
   m.def(
       "read_ndbc_spectral",
       [](const std::string& path) {

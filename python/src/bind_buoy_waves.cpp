@@ -17,7 +17,7 @@
 #include "nami/buoy/free_decay.hpp"
 #include "nami/buoy/individual_waves.hpp"
 #include "nami/core/check.hpp"
-#include "nami/io/buoy_records_csv.hpp"
+#include "nami/io/record_csv.hpp"
 #include "nami/simulate/buoy_records.hpp"
 #include "nami/spectra/spreading.hpp"
 
@@ -421,7 +421,7 @@ void bind_buoy_waves(nb::module_& m) {
   m.def(
       "read_record",
       [](const std::string& path) {
-        const auto f = io::read_instrument_csv(path);
+        const auto f = io::read_record_csv(path);
         std::vector<double> data;
         std::vector<std::string> names, units, quantities;
         for (std::size_t c = 0; c < f.columns.size(); ++c) {

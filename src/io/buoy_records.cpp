@@ -8,11 +8,14 @@
 #include <map>
 #include <sstream>
 
+#include "io/detail/text_table.hpp"
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/error.hpp"
 #include "nami/io/ndbc_spectral.hpp"
 #include "nami/io/netcdf.hpp"
+#include "nami/io/record_csv.hpp"
+#include "nami/buoy/buoy_records.hpp"
 
 namespace nami::io {
 
@@ -101,15 +104,9 @@ std::vector<std::string> split_on(const std::string& line, char separator) {
 }
 
 double to_number(const std::string& text, const std::filesystem::path& path, std::size_t line) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    bad_line(path, line, "'" + text + "' is not a number");
-  }
-  if (used != text.size()) bad_line(path, line, "'" + text + "' is not a number");
-  return v;
+  const auto v = detail::to_number(text);
+  if (!v) bad_line(path, line, "'" + text + "' is not a number");
+  return *v;
 }
 
 }  // namespace
@@ -203,7 +200,7 @@ buoy::Record cdip_record(const CdipFile& f, std::size_t index) {
 
 buoy::Record read_datawell_raw(const std::filesystem::path& path, double sample_rate_hz) {
   check::positive(sample_rate_hz, "sample_rate_hz", "Hz");
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(detail::read_text_file(path));
   std::string line;
   std::size_t number = 0;
   std::vector<double> z, east, north;
@@ -231,7 +228,7 @@ buoy::Record read_datawell_raw(const std::filesystem::path& path, double sample_
 }
 
 DatawellSpectrum read_datawell_spt(const std::filesystem::path& path) {
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(detail::read_text_file(path));
   std::string line;
   std::size_t number = 0;
   std::vector<double> header;
@@ -267,70 +264,88 @@ DatawellSpectrum read_datawell_spt(const std::filesystem::path& path) {
   return s;
 }
 
-buoy::Record read_csv_record(const std::filesystem::path& path) {
-  std::istringstream in(read_text_file(path));
-  std::string line;
-  std::size_t number = 0;
-  std::map<std::string, std::string> meta;
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> data;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (line[0] == '#') {
-      const auto colon = line.find(':');
-      if (colon == std::string::npos) continue;
-      auto key = split_on(line.substr(1, colon - 1), ',');
-      auto value = split_on(line.substr(colon + 1), '\n');
-      if (!key.empty() && !value.empty()) meta[key[0]] = value[0];
-      continue;
-    }
-    const auto fields = split_on(line, ',');
-    if (columns.empty()) {
-      columns = fields;
-      data.assign(columns.size(), {});
-      continue;
-    }
-    if (fields.size() != columns.size())
-      bad_line(path, number, std::to_string(fields.size()) + " fields for " + std::to_string(columns.size()) + " columns (truncated row?)");
-    for (std::size_t c = 0; c < fields.size(); ++c)
-      data[c].push_back(fields[c].empty() || fields[c] == "nan" || fields[c] == "NaN" ? std::nan("") : to_number(fields[c], path, number));
-  }
-  if (columns.empty()) throw IoError("CSV record " + path.string() + " has no header row");
+namespace {
+
+// The analysis channel kind of a record column: the quantities of the record format
+// (docs/file_formats.md) or, in hand-written files, a channel kind ("elevation", "slope_x";
+// "elevation@2" tells gauges of one kind apart).
+buoy::ChannelKind kind_of(const RecordColumn& c) {
+  static const std::map<std::string, buoy::ChannelKind> quantities = {
+      {"heave", buoy::ChannelKind::elevation},  // the buoy follows the surface
+      {"surface_elevation", buoy::ChannelKind::elevation},
+      {"eta", buoy::ChannelKind::elevation},
+      {"hung_pressure_head", buoy::ChannelKind::hung_pressure},
+      {"dynamic_pressure", buoy::ChannelKind::pressure},
+      {"slope_east", buoy::ChannelKind::slope_x},
+      {"slope_north", buoy::ChannelKind::slope_y},
+      {"displacement_east", buoy::ChannelKind::displacement_x},
+      {"displacement_north", buoy::ChannelKind::displacement_y},
+      {"velocity_east", buoy::ChannelKind::velocity_x},
+      {"velocity_north", buoy::ChannelKind::velocity_y},
+  };
+  const auto found = quantities.find(c.quantity);
+  if (found != quantities.end()) return found->second;
+  return buoy::channel_kind_from_string(c.quantity.substr(0, c.quantity.find('@')));
+}
+
+}  // namespace
+
+buoy::Record buoy_record(const RecordFile& f) {
   buoy::Record r;
-  auto number_of = [&](const std::string& key) { return to_number(meta.at(key), path, 0); };
-  if (meta.count("time_step_s")) r.time_step = number_of("time_step_s");
-  else if (meta.count("sample_rate_hz")) r.time_step = 1.0 / number_of("sample_rate_hz");
-  else throw IoError("CSV record " + path.string() + " needs a '# time_step_s:' or '# sample_rate_hz:' metadata line");
-  r.metadata = meta;
-  r.metadata["source"] = path.filename().string();
-  if (meta.count("start_time")) r.start_time = meta["start_time"];
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const std::string& name = columns[c];
-    if (name == "time" || name == "time_s") continue;
-    if (name == "gimbal_a" || name == "gimbal_b" || name == "heading_deg") {
-      r.auxiliary[name] = data[c];
+  r.time_step = f.time_step;
+  r.metadata = f.metadata;
+  r.metadata["source"] = std::filesystem::path(f.source).filename().string();
+  if (f.metadata.count("start_time")) r.start_time = f.metadata.at("start_time");
+  auto meta_number = [&](const std::string& key, double fallback) { return f.metadata.count(key) ? f.number(key) : fallback; };
+  const bool gimbal = f.has_column("gimbal_a") && f.has_column("gimbal_b");
+  const bool tilts = f.has_column("tilt_x") && f.has_column("tilt_y") && f.has_column("heading");
+  for (std::size_t c = 0; c < f.columns.size(); ++c) {
+    const RecordColumn& column = f.columns[c];
+    const std::string& q = column.quantity;
+    if (q == "time") continue;
+    if (q == "gimbal_a" || q == "gimbal_b") {  // potentiometer readings: calibrated by apply_gimbal
+      r.auxiliary[q] = f.data[c];
       continue;
     }
+    if (q == "heading" && !tilts) {  // the compass of a gimbal record, in degrees for apply_gimbal
+      std::vector<double> heading = f.si_values(c);
+      for (double& h : heading) h *= rad_to_deg;
+      r.auxiliary["heading_deg"] = std::move(heading);
+      continue;
+    }
+    if (q == "heading" || q == "tilt_x" || q == "tilt_y") continue;  // become slopes below
     buoy::Channel ch;
-    const auto dot = name.find('@');  // "elevation@2" distinguishes gauges of one kind
-    ch.kind = buoy::channel_kind_from_string(name.substr(0, dot));
-    ch.name = name;
-    auto get = [&](const std::string& suffix, double fallback) {
-      const auto it = meta.find(name + "." + suffix);
-      return it == meta.end() ? fallback : to_number(it->second, path, 0);
-    };
-    ch.x = get("x_m", 0.0);
-    ch.y = get("y_m", 0.0);
-    ch.z = get("z_m", 0.0);
-    ch.hang_depth = get("hang_depth_m", 0.0);
+    ch.kind = kind_of(column);
+    ch.name = column.name;
+    ch.x = meta_number(column.name + ".x_m", column.x);
+    ch.y = meta_number(column.name + ".y_m", column.y);
+    ch.z = meta_number(column.name + ".z_m", column.z);
+    std::vector<double> values = f.si_values(c);
+    if (q == "hung_pressure_head") {
+      // -p'/(rho g) [m] of the hung sensor (simulate/buoy_records.hpp) as the pressure fluctuation p' [Pa].
+      const double rho_g = f.number("rho_kg_m3") * f.number("g_m_s2");
+      for (double& v : values) v *= -rho_g;
+      ch.z = 0.0;
+      ch.hang_depth = meta_number("hang_depth_m", -column.z);
+    }
+    ch.hang_depth = meta_number(column.name + ".hang_depth_m", ch.hang_depth);
     r.channels.push_back(ch);
-    r.samples.push_back(data[c]);
+    r.samples.push_back(std::move(values));
   }
-  if (r.channels.empty()) throw IoError("CSV record " + path.string() + " has no wave channel columns");
+  if (tilts && !gimbal) {
+    // Gimbal or pitch-roll tilts in the buoy's frame, rotated by the compass to east / north slopes.
+    buoy::Slopes s = buoy::earth_frame_slopes(f.si_values(f.column_index("tilt_x")), f.si_values(f.column_index("tilt_y")),
+                                              f.si_values(f.column_index("heading")));
+    r.channels.push_back({buoy::ChannelKind::slope_x, 0.0, 0.0, 0.0, 0.0, "slope_x"});
+    r.samples.push_back(std::move(s.east));
+    r.channels.push_back({buoy::ChannelKind::slope_y, 0.0, 0.0, 0.0, 0.0, "slope_y"});
+    r.samples.push_back(std::move(s.north));
+  }
+  if (r.channels.empty()) throw IoError("CSV record " + f.source + " has no wave channel columns");
   r.validate();
   return r;
 }
+
+buoy::Record read_csv_record(const std::filesystem::path& path) { return buoy_record(read_record_csv(path)); }
 
 }  // namespace nami::io

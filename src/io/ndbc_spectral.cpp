@@ -1,13 +1,12 @@
 #include "nami/io/ndbc_spectral.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "io/detail/text_table.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/error.hpp"
 
@@ -19,21 +18,18 @@ namespace {
   throw IoError("NDBC file " + path.string() + " line " + std::to_string(line) + ": " + what);
 }
 
-bool is_missing(const std::string& token, double value) {
-  return token == "MM" || value >= 999.0;
+// A frequency or other plain number.
+double parse_number(const std::string& token, const std::filesystem::path& path, std::size_t line) {
+  const auto v = detail::to_number(token);
+  if (!v || !std::isfinite(*v)) malformed(path, line, "'" + token + "' is not a number");
+  return *v;
 }
 
-double parse_number(const std::string& token, const std::filesystem::path& path, std::size_t line) {
-  if (token == "MM") return std::nan("");
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(token, &used);
-  } catch (const std::exception&) {
-    malformed(path, line, "'" + token + "' is not a number");
-  }
-  if (used != token.size()) malformed(path, line, "'" + token + "' is not a number");
-  return value;
+// A data value: NaN when missing ("MM", 999, 999.0, 999.00).
+double parse_value(const std::string& token, const std::filesystem::path& path, std::size_t line) {
+  const auto field = detail::ndbc_field(token, 999.0);
+  if (field.kind == detail::NdbcField::malformed) malformed(path, line, "'" + token + "' is not a number");
+  return field.number;
 }
 
 NdbcQuantity quantity_from_name(const std::filesystem::path& path) {
@@ -58,14 +54,6 @@ NdbcQuantity quantity_from_name(const std::filesystem::path& path) {
                 " from its name (.data_spec, .swdir, .swdir2, .swr1, .swr2, or <station>{w,d,i,j,k}<year>.txt); give it");
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  std::string token;
-  while (in >> token) out.push_back(token);
-  return out;
-}
-
 std::string iso_time(const std::vector<std::string>& t, bool minutes, const std::filesystem::path& path, std::size_t line) {
   for (std::size_t i = 0; i < (minutes ? 5u : 4u); ++i)
     for (char c : t[i])
@@ -87,57 +75,27 @@ std::string_view to_string(NdbcQuantity q) {
   return "unknown";
 }
 
-std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open " + path.string());
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f || static_cast<unsigned char>(bytes[1]) != 0x8b)
-    return bytes;
-  z_stream stream{};
-  if (inflateInit2(&stream, 15 + 32) != Z_OK) throw IoError("zlib cannot start inflating " + path.string());
-  stream.next_in = reinterpret_cast<Bytef*>(bytes.data());
-  stream.avail_in = static_cast<uInt>(bytes.size());
-  std::string out;
-  char buffer[65536];
-  int status = Z_OK;
-  while (status != Z_STREAM_END) {
-    stream.next_out = reinterpret_cast<Bytef*>(buffer);
-    stream.avail_out = sizeof buffer;
-    status = inflate(&stream, Z_NO_FLUSH);
-    if (status != Z_OK && status != Z_STREAM_END) {
-      inflateEnd(&stream);
-      throw IoError("gzip file " + path.string() + " is corrupt or truncated (zlib status " + std::to_string(status) + ")");
-    }
-    out.append(buffer, sizeof buffer - stream.avail_out);
-    if (status == Z_OK && stream.avail_in == 0 && stream.avail_out != 0) {
-      inflateEnd(&stream);
-      throw IoError("gzip file " + path.string() + " is truncated");
-    }
-  }
-  inflateEnd(&stream);
-  return out;
-}
-
 NdbcSpectralFile read_ndbc_spectral(const std::filesystem::path& path, std::optional<NdbcQuantity> quantity) {
   NdbcSpectralFile f;
   f.quantity = quantity ? *quantity : quantity_from_name(path);
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(detail::read_text_file(path, "NDBC file"));
   std::string line;
   std::size_t number = 0;
   bool header_seen = false, minutes = true, real_time = false;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto tokens = split(line);
+    const auto tokens = detail::whitespace_tokens(line);
     if (tokens.empty()) continue;
     const bool header = tokens[0][0] == '#' || tokens[0] == "YYYY" || tokens[0] == "YY";
     if (header) {
       if (header_seen && !f.frequency.empty()) continue;  // a second header line (units)
       header_seen = true;
       real_time = line.find("(freq_1)") != std::string::npos;
-      minutes = std::find(tokens.begin(), tokens.end(), "mm") != tokens.end();
+      const auto names = detail::ndbc_header_tokens(line);
+      minutes = std::find(names.begin(), names.end(), "mm") != names.end();
       if (!real_time) {
-        for (std::size_t i = minutes ? 5 : 4; i < tokens.size(); ++i) f.frequency.push_back(parse_number(tokens[i], path, number));
+        for (std::size_t i = minutes ? 5 : 4; i < names.size(); ++i) f.frequency.push_back(parse_number(names[i], path, number));
         if (f.frequency.empty()) malformed(path, number, "the header lists no frequencies");
       }
       continue;
@@ -150,27 +108,23 @@ NdbcSpectralFile read_ndbc_spectral(const std::filesystem::path& path, std::opti
     std::size_t i = date_fields;
     if (real_time) {
       if (f.quantity == NdbcQuantity::energy) {
-        const double sep = parse_number(tokens[i], path, number);
-        f.separation_frequency.push_back(is_missing(tokens[i], sep) ? std::nan("") : sep);
+        f.separation_frequency.push_back(parse_value(tokens[i], path, number));
         ++i;
       }
       std::vector<double> freq;
       for (; i + 1 < tokens.size(); i += 2) {
-        const double v = parse_number(tokens[i], path, number);
+        const double v = parse_value(tokens[i], path, number);
         const std::string& fr = tokens[i + 1];
         if (fr.size() < 3 || fr.front() != '(' || fr.back() != ')') malformed(path, number, "expected '(frequency)', got '" + fr + "'");
         freq.push_back(parse_number(fr.substr(1, fr.size() - 2), path, number));
-        row.push_back(is_missing(tokens[i], v) ? std::nan("") : v);
+        row.push_back(v);
       }
       if (i != tokens.size()) malformed(path, number, "a value without its frequency (truncated row)");
       if (f.frequency.empty()) f.frequency = freq;
       else if (freq.size() != f.frequency.size())
         malformed(path, number, std::to_string(freq.size()) + " bands, the first row has " + std::to_string(f.frequency.size()));
     } else {
-      for (; i < tokens.size(); ++i) {
-        const double v = parse_number(tokens[i], path, number);
-        row.push_back(is_missing(tokens[i], v) ? std::nan("") : v);
-      }
+      for (; i < tokens.size(); ++i) row.push_back(parse_value(tokens[i], path, number));
       if (row.size() != f.frequency.size())
         malformed(path, number, std::to_string(row.size()) + " values for " + std::to_string(f.frequency.size()) + " frequencies");
       // Historical r1, r2 are stored x 100 (NDBC measurement descriptions).

@@ -11,21 +11,13 @@ namespace nami::io {
 
 namespace {
 
-std::vector<std::string> tokens(std::string_view line) {
-  std::istringstream in{std::string(line)};
-  std::vector<std::string> out;
-  std::string t;
-  while (in >> t) out.push_back(t);
-  return out;
-}
-
 // A numeric field: "MM" (and the historical files' 99 / 999 fill) is missing.
 std::optional<double> value(const std::string& field, double missing_from, std::string_view source, std::size_t line,
                             std::string_view column) {
-  if (field == "MM" || field == "N/A") return std::nullopt;
-  const double v = detail::parse_number(field, source, line, column);
-  if (v >= missing_from) return std::nullopt;
-  return v;
+  const auto f = detail::ndbc_field(field, missing_from);
+  if (f.kind == detail::NdbcField::missing) return std::nullopt;
+  if (f.kind == detail::NdbcField::malformed) detail::parse_number(field, source, line, column);  // throws, naming the column
+  return f.number;
 }
 
 int whole(const std::string& field, std::string_view source, std::size_t line, std::string_view column) {
@@ -56,16 +48,15 @@ NdbcSummary parse_ndbc_summary(std::string_view text, std::string_view source) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     if (line[0] == '#') {
       if (columns.empty()) {  // the first comment line names the columns ("#YY MM DD hh mm WVHT ..."); the second gives units
-        line[0] = ' ';
         // Case matters: MM is the month, mm the minute. Other names are compared in lower case.
-        columns = tokens(line);
+        columns = detail::ndbc_header_tokens(line);
         for (auto& c : columns)
           if (c != "MM" && c != "mm" && c != "YY" && c != "YYYY" && c != "DD" && c != "hh") c = detail::lower(c);
       }
       continue;
     }
     if (columns.empty()) throw InvalidArgument(std::string(source) + ": no '#YY MM DD hh mm ...' header line");
-    const auto fields = tokens(line);
+    const auto fields = detail::whitespace_tokens(line);
     if (fields.size() != columns.size())
       throw InvalidArgument(std::string(source) + " line " + std::to_string(number) + ": " + std::to_string(fields.size()) +
                             " fields, the header has " + std::to_string(columns.size()));

@@ -30,6 +30,20 @@ TabulatedPeak find_tabulated_peak(std::span<const double> omega, std::span<const
   return peak;
 }
 
+void SeaStateParameters::set_moment_parameters() {
+  const auto m = [&](int n) { return moment(n); };
+  const double m0 = *m(0);
+  hs = 4.0 * std::sqrt(m0);  // eq. 5
+  if (m(1)) tm01 = two_pi * m0 / *m(1);
+  if (m(2)) tm02 = two_pi * std::sqrt(m0 / *m(2));
+  if (m(-1)) tm_10 = two_pi * *m(-1) / m0;
+  if (m(2) && m(4)) epsilon = std::sqrt(std::max(0.0, 1.0 - *m(2) * *m(2) / (m0 * *m(4))));
+  if (m(1) && m(2)) {
+    delta2 = (m0 * *m(2) - *m(1) * *m(1)) / (m0 * *m(2));
+    nu = std::sqrt(std::max(0.0, m0 * *m(2) / (*m(1) * *m(1)) - 1.0));
+  }
+}
+
 SeaStateParameters parameters_from_table(std::span<const double> omega, std::span<const double> density,
                                          std::optional<double> tail_exponent) {
   check::strictly_increasing(omega, "omega", "rad/s");
@@ -68,19 +82,10 @@ SeaStateParameters parameters_from_table(std::span<const double> omega, std::spa
   }
   const double m0 = *out.moments[1];
   if (!(m0 > 0.0)) check::fail("density", "m^2 s/rad", "not identically zero (m0 > 0)", m0);
-  out.hs = 4.0 * std::sqrt(m0);
+  out.set_moment_parameters();
   const TabulatedPeak peak = find_tabulated_peak(omega, density);
   out.tp = two_pi / peak.omega_refined;
   out.tp_discrete = two_pi / peak.omega_discrete;
-  const auto m = [&](int n) { return out.moment(n); };
-  if (m(1)) out.tm01 = two_pi * m0 / *m(1);
-  if (m(2)) out.tm02 = two_pi * std::sqrt(m0 / *m(2));
-  if (m(-1)) out.tm_10 = two_pi * *m(-1) / m0;
-  if (m(2) && m(4)) out.epsilon = std::sqrt(std::max(0.0, 1.0 - *m(2) * *m(2) / (m0 * *m(4))));
-  if (m(1) && m(2)) {
-    out.delta2 = (m0 * *m(2) - *m(1) * *m(1)) / (m0 * *m(2));
-    out.nu = std::sqrt(std::max(0.0, m0 * *m(2) / (*m(1) * *m(1)) - 1.0));
-  }
   double peakedness = trapezoid_moment(1.0, 2);
   if (tail_exponent) peakedness += sN * sN * wN * wN / (2.0 * *tail_exponent - 2.0);
   out.qp = 2.0 * peakedness / (m0 * m0);

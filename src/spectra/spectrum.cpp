@@ -168,16 +168,8 @@ SeaStateParameters Spectrum::parameters() const {
   const auto m = [&](int n) { return out.moment(n); };
   if (!m(0)) throw InvalidArgument("the " + name() + " spectrum has no finite m0");
   const double m0 = *m(0);
-  out.hs = 4.0 * std::sqrt(m0);
+  out.set_moment_parameters();
   out.tp = two_pi / peak_frequency();
-  if (m(1)) out.tm01 = two_pi * m0 / *m(1);
-  if (m(2)) out.tm02 = two_pi * std::sqrt(m0 / *m(2));
-  if (m(-1)) out.tm_10 = two_pi * *m(-1) / m0;
-  if (m(2) && m(4)) out.epsilon = std::sqrt(std::max(0.0, 1.0 - *m(2) * *m(2) / (m0 * *m(4))));
-  if (m(1) && m(2)) {
-    out.delta2 = (m0 * *m(2) - *m(1) * *m(1)) / (m0 * *m(2));
-    out.nu = std::sqrt(std::max(0.0, m0 * *m(2) / (*m(1) * *m(1)) - 1.0));
-  }
   out.qp = 2.0 * peakedness_integral() / (m0 * m0);
   return out;
 }

@@ -140,7 +140,7 @@ def test_simulate_pressure_gimbal_table2(tmp_path):
     ("pitch-roll", [], ["time_s", "heave_m", "tilt_x_deg", "tilt_y_deg", "heading_deg"]),
     ("pressure-array", ["--sensor-z", -9, "--array", "0,0;4,0;0,4;4,4"],
      ["time_s", "pressure_1_pa", "pressure_2_pa", "pressure_3_pa", "pressure_4_pa"]),
-    ("puv", ["--sensor-z", -9], ["time_s", "pressure_pa", "velocity_east_m_s", "velocity_north_m_s"]),
+    ("puv", ["--sensor-z", -9], ["time_s", "pressure_pa", "velocity_east_m_per_s", "velocity_north_m_per_s"]),
 ])
 def test_simulate_other_instruments(tmp_path, instrument, extra, columns):
     path = tmp_path / "r.csv"
@@ -251,3 +251,27 @@ def test_bad_input_one_line_and_exit_code(tmp_path, args, code, fragment):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("nami: "), r.stderr
     assert fragment in lines[0]
+
+
+@pytest.mark.parametrize("instrument,extra", [
+    ("displacement", []),
+    ("pressure-gimbal", ["--ideal", "--hang-depth", 4, "--heading-deg", 20, "--yaw-amplitude-deg", 15, "--yaw-period", 120]),
+    ("pitch-roll", []),
+])
+def test_simulate_then_analyze_recovers_hs(tmp_path, instrument, extra):
+    # One record format: what `nami buoy simulate` writes, `nami buoy analyze` reads (io::buoy_record:
+    # tilts + heading become earth-frame slopes, the pressure head a hung-pressure channel).
+    path = tmp_path / "sim.csv"
+    r = run("buoy", "simulate", "--instrument", instrument, "--family", "jonswap", "--hs", 2, "--period", 8,
+            "--period-def", "peak", "--dir-deg", 250, "--depth", 30, "--duration", 1800, "--sample-rate-hz", 2,
+            "--seed", 3, "--method", "random-amplitude", "-o", path, *extra)
+    assert r.returncode == 0, r.stderr
+    meta, _, _ = read_record(path)
+    r = run("buoy", "analyze", path, "--instrument", instrument, "--method", "fourier", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["analysed"]
+    # The drawn sea's Hm0 (4 sqrt of its variance) within ~2.5 sampling sd of a 30-min record (as in
+    # test_buoy.py); the exact 3-sd test is RecordCsv.SimulatedRecordsAnalyseBackToTheirHm0 (C++).
+    assert out["hm0_m"] == pytest.approx(4 * math.sqrt(float(meta["sea_variance_m2"])), rel=0.10)
+    assert abs((out["dp_deg"] - 250.0 + 180) % 360 - 180) < 10.0

@@ -18,10 +18,13 @@
 // Datawell SPT: 12 header lines (transmission index, Hm0 [cm], Tz [s], Smax [m^2/Hz], temperatures,
 // battery, accelerometer offsets, heading, inclination) then rows f [Hz], S/Smax, direction [deg,
 // coming-from, clockwise from north], spread [deg], skewness, kurtosis.
-// CSV records: '#' metadata lines "# key: value" (time_step_s or sample_rate_hz required; optional
-// depth_m, start_time, declination_deg, and per column "<column>.z_m", ".hang_depth_m", ".x_m", ".y_m"),
-// a header row of column names (channel kinds, or the auxiliary gimbal_a, gimbal_b, heading_deg; a
-// "time" column is ignored), then numeric rows.
+// CSV records: nami's record format (io/record_csv.hpp, docs/file_formats.md), as written by `nami buoy
+// simulate` or by hand: columns of channel kinds ("elevation", "slope_x", "hung_pressure"; "elevation@2"
+// for a second gauge) or of the format's quantities (heave, hung_pressure_head [m] -> hung_pressure
+// [Pa] by -rho g, dynamic_pressure, displacement_east/north, velocity_east/north, slope_east/north;
+// tilt_x, tilt_y with heading -> slope_x, slope_y by buoy::earth_frame_slopes), the auxiliary gimbal_a,
+// gimbal_b, heading_deg of a gimbal buoy; positions from the "column" lines or metadata
+// "<column>.x_m", ".y_m", ".z_m", ".hang_depth_m"; optional depth_m, start_time.
 #pragma once
 
 #include <filesystem>
@@ -29,6 +32,7 @@
 #include <vector>
 
 #include "nami/buoy/record.hpp"
+#include "nami/io/record_csv.hpp"
 
 namespace nami::io {
 
@@ -67,7 +71,8 @@ struct DatawellSpectrum {
 };
 DatawellSpectrum read_datawell_spt(const std::filesystem::path& path);
 
-/// CSV record with a metadata header (format above).
+/// A buoy record from a record file (see above); InvalidArgument for a column that is not a channel.
+buoy::Record buoy_record(const RecordFile& file);
 buoy::Record read_csv_record(const std::filesystem::path& path);
 
 }  // namespace nami::io

@@ -46,7 +46,4 @@ NdbcDirectionalSpectra combine_ndbc(const NdbcSpectralFile& energy, const NdbcSp
                                     const NdbcSpectralFile& alpha2, const NdbcSpectralFile& r1,
                                     const NdbcSpectralFile& r2);
 
-/// The text of a file, inflated when it is gzip-compressed (magic bytes 1f 8b). IoError on failure.
-std::string read_text_file(const std::filesystem::path& path);
-
 }  // namespace nami::io

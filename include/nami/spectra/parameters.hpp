@@ -27,6 +27,9 @@ struct SeaStateParameters {
   std::vector<std::string> notes;    ///< why any parameter above is absent
 
   [[nodiscard]] std::optional<double> moment(int n) const { return moments.at(static_cast<std::size_t>(n + 1)); }
+  /// Sets hs and the moment periods and widths (tm01, tm02, tm_10, epsilon, delta2, nu) from
+  /// `moments`, leaving absent those whose moments are absent; m0 must be present and > 0.
+  void set_moment_parameters();
 };
 
 /// Parameters of a spectrum tabulated on a strictly increasing, possibly non-uniform grid omega

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <zlib.h>
+
 #include "nami/core/error.hpp"
 
 namespace nami::io::detail {
@@ -24,13 +26,72 @@ std::string trim(std::string_view text) {
   return std::string(text.substr(first, last - first + 1));
 }
 
-std::string read_text_file(const std::filesystem::path& path) {
+std::string read_text_file(const std::filesystem::path& path, std::string_view what) {
+  const std::string name = (what.empty() ? "" : std::string(what) + " ") + "'" + path.string() + "'";
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open '" + path.string() + "' for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read '" + path.string() + "'");
-  return text.str();
+  if (!in) throw IoError("cannot open " + name + " for reading");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError("cannot read " + name);
+  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f || static_cast<unsigned char>(bytes[1]) != 0x8b)
+    return bytes;
+  z_stream stream{};
+  if (inflateInit2(&stream, 15 + 32) != Z_OK) throw IoError("zlib cannot start inflating " + name);
+  stream.next_in = reinterpret_cast<Bytef*>(bytes.data());
+  stream.avail_in = static_cast<uInt>(bytes.size());
+  std::string out;
+  char buffer[65536];
+  int status = Z_OK;
+  while (status != Z_STREAM_END) {
+    stream.next_out = reinterpret_cast<Bytef*>(buffer);
+    stream.avail_out = sizeof buffer;
+    status = inflate(&stream, Z_NO_FLUSH);
+    if (status != Z_OK && status != Z_STREAM_END) {
+      inflateEnd(&stream);
+      throw IoError("gzip file " + name + " is corrupt or truncated (zlib status " + std::to_string(status) + ")");
+    }
+    out.append(buffer, sizeof buffer - stream.avail_out);
+    if (status == Z_OK && stream.avail_in == 0 && stream.avail_out != 0) {
+      inflateEnd(&stream);
+      throw IoError("gzip file " + name + " is truncated");
+    }
+  }
+  inflateEnd(&stream);
+  return out;
+}
+
+std::optional<double> to_number(std::string_view field) {
+  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+  if (field.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (result.ec != std::errc() || result.ptr != field.data() + field.size()) return std::nullopt;
+  return value;
+}
+
+std::vector<std::string> whitespace_tokens(std::string_view line) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > start) out.emplace_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+std::vector<std::string> ndbc_header_tokens(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t");
+  if (first != std::string_view::npos && line[first] == '#') line.remove_prefix(first + 1);
+  return whitespace_tokens(line);
+}
+
+NdbcField ndbc_field(std::string_view token, double fill) {
+  if (token == "MM" || token == "N/A") return {NdbcField::missing, std::nan("")};
+  const auto v = to_number(token);
+  if (!v || !std::isfinite(*v)) return {NdbcField::malformed, 0.0};
+  if (*v >= fill) return {NdbcField::missing, std::nan("")};
+  return {NdbcField::value, *v};
 }
 
 namespace {
@@ -100,13 +161,11 @@ ColumnName parse_column_name(std::string_view header) {
 
 double parse_number(std::string_view field, std::string_view source, std::size_t line, std::string_view column) {
   const std::string f = trim(field);
-  double value = 0.0;
-  const auto* end = f.data() + f.size();
-  const auto result = std::from_chars(f.data(), end, value);
-  if (f.empty() || result.ec != std::errc() || result.ptr != end || !std::isfinite(value))
+  const auto value = to_number(f);
+  if (!value || !std::isfinite(*value))
     throw InvalidArgument(std::string(source) + " line " + std::to_string(line) + ", column '" + std::string(column) +
                           "': must be a finite number, got '" + f + "'");
-  return value;
+  return *value;
 }
 
 }  // namespace nami::io::detail

@@ -12,8 +12,27 @@
 
 namespace nami::io::detail {
 
-/// The whole file as text; IoError when it cannot be read.
-std::string read_text_file(const std::filesystem::path& path);
+/// The whole file as text, inflated when it is gzip-compressed (magic bytes 1f 8b); IoError "cannot
+/// open <what> '<path>' ..." when it cannot be read.
+std::string read_text_file(const std::filesystem::path& path, std::string_view what = "");
+
+/// A number from a whole field (a leading '+' allowed; "nan", "inf" parse as such), or nullopt.
+std::optional<double> to_number(std::string_view field);
+
+/// The whitespace-separated tokens of a line (NDBC and other fixed-column text files).
+std::vector<std::string> whitespace_tokens(std::string_view line);
+
+/// The column names of an NDBC header line ("#YY  MM DD hh mm WVHT ..." or "YYYY MM DD hh ..."),
+/// without the leading '#'.
+std::vector<std::string> ndbc_header_tokens(std::string_view line);
+
+/// An NDBC data field: "MM" (and "N/A") or a fill value >= `fill` (99 for heights and periods,
+/// 999 for directions and spectral values; NDBC measurement descriptions) is missing.
+struct NdbcField {
+  enum Kind { value, missing, malformed } kind = malformed;
+  double number = 0.0;
+};
+NdbcField ndbc_field(std::string_view token, double fill);
 
 struct CsvTable {
   std::vector<std::string> header;
