@@ -53,14 +53,10 @@ nb::dict record_to(const Record& r) {
   nb::dict d;
   d["time_step"] = r.time_step;
   nb::list channels;
-  std::vector<double> data;
-  for (std::size_t c = 0; c < r.channels.size(); ++c) {
-    const auto& ch = r.channels[c];
+  for (const auto& ch : r.channels)
     channels.append(nb::make_tuple(std::string(to_string(ch.kind)), ch.x, ch.y, ch.z, ch.hang_depth));
-    data.insert(data.end(), r.samples[c].begin(), r.samples[c].end());
-  }
   d["channels"] = channels;
-  d["samples"] = to_numpy(std::move(data), {r.channels.size(), r.size()});
+  d["samples"] = rows_to_numpy(r.samples);
   d["start_time"] = r.start_time;
   d["metadata"] = r.metadata;
   nb::dict aux;
@@ -339,14 +335,12 @@ void bind_buoy(nb::module_& m) {
       "read_ndbc_spectral",
       [](const std::string& path) {
         const auto f = io::read_ndbc_spectral(path);
-        std::vector<double> flat;
-        for (const auto& row : f.values) flat.insert(flat.end(), row.begin(), row.end());
         nb::dict d;
         d["quantity"] = std::string(io::to_string(f.quantity));
         d["historical"] = f.historical;
         d["freq"] = to_numpy(f.frequency);
         d["times"] = f.times;
-        d["values"] = to_numpy(std::move(flat), {f.values.size(), f.frequency.size()});
+        d["values"] = rows_to_numpy(f.values, f.frequency.size());
         return d;
       },
       "path"_a,

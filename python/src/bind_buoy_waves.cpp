@@ -26,13 +26,6 @@ namespace nami::python {
 namespace {
 using namespace nami::buoy;
 using complex = std::complex<double>;
-using ComplexArray = nb::ndarray<nb::numpy, complex>;
-
-ComplexArray to_complex_numpy(std::vector<complex> values, std::vector<std::size_t> shape) {
-  auto* owned = new std::vector<complex>(std::move(values));
-  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<complex>*>(p); });
-  return ComplexArray(owned->data(), shape.size(), shape.data(), owner);
-}
 
 // f applied to a number (complex result) or to every element of an array-like (complex array).
 template <class F>
@@ -43,7 +36,7 @@ nb::object vectorize_complex(nb::handle x, F&& f) {
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = f(a.data()[i]);
   std::vector<std::size_t> shape;
   for (std::size_t d = 0; d < a.ndim(); ++d) shape.push_back(a.shape(d));
-  return nb::cast(to_complex_numpy(std::move(out), shape));
+  return nb::cast(to_numpy(std::move(out), shape));
 }
 
 nb::dict statistics_dict(const WaveStatistics& s) {
@@ -422,10 +415,8 @@ void bind_buoy_waves(nb::module_& m) {
       "read_record",
       [](const std::string& path) {
         const auto f = io::read_record_csv(path);
-        std::vector<double> data;
         std::vector<std::string> names, units, quantities;
         for (std::size_t c = 0; c < f.columns.size(); ++c) {
-          data.insert(data.end(), f.data[c].begin(), f.data[c].end());
           names.push_back(f.columns[c].name);
           units.push_back(f.columns[c].unit);
           quantities.push_back(f.columns[c].quantity);
@@ -435,7 +426,7 @@ void bind_buoy_waves(nb::module_& m) {
         d["names"] = names;
         d["units"] = units;
         d["quantities"] = quantities;
-        d["data"] = to_numpy(std::move(data), {f.columns.size(), f.samples()});
+        d["data"] = rows_to_numpy(f.data);
         d["time_step"] = f.time_step;
         return d;
       },

@@ -22,14 +22,7 @@ namespace nami::python {
 
 namespace {
 using namespace nami::hydro;
-using ComplexArray = nb::ndarray<nb::numpy, std::complex<double>>;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-ComplexArray to_numpy_complex(std::vector<std::complex<double>> values, std::vector<std::size_t> shape) {
-  auto* owned = new std::vector<std::complex<double>>(std::move(values));
-  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<std::complex<double>>*>(p); });
-  return ComplexArray(owned->data(), shape.size(), shape.data(), owner);
-}
 
 Array matrix3(const Matrix3& m) {
   std::vector<double> v;
@@ -40,7 +33,7 @@ Array matrix3(const Matrix3& m) {
 ComplexArray forces(const std::array<ComplexVector3, 2>& f) {
   std::vector<std::complex<double>> v;
   for (const auto& row : f) v.insert(v.end(), row.begin(), row.end());
-  return to_numpy_complex(std::move(v), {2, 3});
+  return to_numpy(std::move(v), {2, 3});
 }
 
 Matrix3 matrix_from(nb::handle value, const char* name) {
@@ -109,12 +102,12 @@ void bind_hydro(nb::module_& m) {
       .def_prop_ro("transmission", [](const FrequencyResult& r) { return r.transmission; }, "fixed body: transmitted amplitude [-]")
       .def_prop_ro("radiated_plus",
                    [](const FrequencyResult& r) {
-                     return nb::cast(to_numpy_complex({r.radiated_plus.begin(), r.radiated_plus.end()}, {3}));
+                     return nb::cast(to_numpy({r.radiated_plus.begin(), r.radiated_plus.end()}, {3}));
                    },
                    "wave elevation radiated towards +x per unit motion amplitude of each mode [m/m, m/rad], at x = 0")
       .def_prop_ro("radiated_minus",
                    [](const FrequencyResult& r) {
-                     return nb::cast(to_numpy_complex({r.radiated_minus.begin(), r.radiated_minus.end()}, {3}));
+                     return nb::cast(to_numpy({r.radiated_minus.begin(), r.radiated_minus.end()}, {3}));
                    },
                    "towards -x")
       .def_prop_ro("convergence", [](const FrequencyResult& r) { return convergence_dict(r.convergence); },
@@ -182,24 +175,24 @@ void bind_hydro(nb::module_& m) {
             d["dofs"] = ds.dofs;
             d["added_mass"] = to_numpy(ds.added_mass, {n, 3, 3});
             d["radiation_damping"] = to_numpy(ds.radiation_damping, {n, 3, 3});
-            d["excitation_force"] = to_numpy_complex(ds.excitation_force, {n, 2, 3});
-            d["Haskind_excitation_force"] = to_numpy_complex(ds.haskind_excitation_force, {n, 2, 3});
-            d["diffraction_force"] = to_numpy_complex(ds.diffraction_force, {n, 2, 3});
-            d["Froude_Krylov_force"] = to_numpy_complex(ds.Froude_Krylov_force, {n, 2, 3});
-            d["reflection"] = to_numpy_complex(ds.reflection, {n, 2});
-            d["transmission"] = to_numpy_complex(ds.transmission, {n, 2});
-            d["raos"] = to_numpy_complex(ds.raos, {n, 2, 3});
-            d["total_reflection"] = to_numpy_complex(ds.total_reflection, {n, 2});
-            d["total_transmission"] = to_numpy_complex(ds.total_transmission, {n, 2});
+            d["excitation_force"] = to_numpy(ds.excitation_force, {n, 2, 3});
+            d["Haskind_excitation_force"] = to_numpy(ds.haskind_excitation_force, {n, 2, 3});
+            d["diffraction_force"] = to_numpy(ds.diffraction_force, {n, 2, 3});
+            d["Froude_Krylov_force"] = to_numpy(ds.Froude_Krylov_force, {n, 2, 3});
+            d["reflection"] = to_numpy(ds.reflection, {n, 2});
+            d["transmission"] = to_numpy(ds.transmission, {n, 2});
+            d["raos"] = to_numpy(ds.raos, {n, 2, 3});
+            d["total_reflection"] = to_numpy(ds.total_reflection, {n, 2});
+            d["total_transmission"] = to_numpy(ds.total_transmission, {n, 2});
             d["drift_force"] = to_numpy(ds.drift_force, {n, 2});
             d["drift_force_fixed"] = to_numpy(ds.drift_force_fixed, {n, 2});
             if (near_field) d["drift_force_near_field"] = to_numpy(ds.drift_force_near_field, {n, 2});
             d["drift_coefficient_CT"] = to_numpy(ds.drift_coefficient_CT);
             if (!pts.empty()) {
               d["points"] = to_numpy(to_vector(points), {pts.size(), 2});
-              d["pressure"] = to_numpy_complex(ds.pressure, {n, 2, pts.size()});
-              d["pressure_fixed"] = to_numpy_complex(ds.pressure_fixed, {n, 2, pts.size()});
-              d["free_surface_elevation"] = to_numpy_complex(ds.free_surface_elevation, {n, 2, pts.size()});
+              d["pressure"] = to_numpy(ds.pressure, {n, 2, pts.size()});
+              d["pressure_fixed"] = to_numpy(ds.pressure_fixed, {n, 2, pts.size()});
+              d["free_surface_elevation"] = to_numpy(ds.free_surface_elevation, {n, 2, pts.size()});
             }
             nb::list conv;
             for (const auto& c : ds.convergence) conv.append(convergence_dict(c));
@@ -236,8 +229,8 @@ void bind_hydro(nb::module_& m) {
         const auto out = motions(r, s.body(), s.environment(), properties(mass, kg, gyradius, height, cog_x, mooring, damping));
         nb::dict d;
         d["raos"] = forces(out.rao);
-        d["total_reflection"] = to_numpy_complex({out.reflection.begin(), out.reflection.end()}, {2});
-        d["total_transmission"] = to_numpy_complex({out.transmission.begin(), out.transmission.end()}, {2});
+        d["total_reflection"] = to_numpy({out.reflection.begin(), out.reflection.end()}, {2});
+        d["total_transmission"] = to_numpy({out.transmission.begin(), out.transmission.end()}, {2});
         d["mass_matrix"] = matrix3(out.mass);
         d["hydrostatic_stiffness"] = matrix3(out.hydrostatic);
         return d;

@@ -84,11 +84,9 @@ void bind_simulate(nb::module_& m) {
         for (nb::handle s : sensors) list.push_back(make_sensor(s, environment));
         const std::size_t samples = static_cast<std::size_t>(std::ceil(duration / time_step - 1e-9));
         const Record r = record(sea, list, samples);
-        std::vector<double> data;
-        for (const auto& c : r.channels) data.insert(data.end(), c.begin(), c.end());
         nb::dict out;
         out["time"] = to_numpy(r.time);
-        out["channels"] = to_numpy(std::move(data), {r.channels.size(), samples});
+        out["channels"] = rows_to_numpy(r.channels, samples);
         out["names"] = r.names;
         out["units"] = r.units;
         out["variance"] = sea.variance();

@@ -5,6 +5,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 
+#include <complex>
 #include <span>
 #include <vector>
 
@@ -19,6 +20,12 @@ using ArrayIn = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
 ArrayIn as_array(nb::handle value);
 /// A numpy float64 array owning a copy of `values`, with the given shape (1-D by default).
 Array to_numpy(std::vector<double> values, std::vector<std::size_t> shape = {});
+using ComplexArray = nb::ndarray<nb::numpy, std::complex<double>>;
+/// The same for complex values (complex128).
+ComplexArray to_numpy(std::vector<std::complex<double>> values, std::vector<std::size_t> shape = {});
+/// Rows of equal length (channels x samples, times x bands) as a 2-D array [row, column];
+/// `columns` is the row length when there are no rows.
+Array rows_to_numpy(const std::vector<std::vector<double>>& rows, std::size_t columns = 0);
 /// A 1-D float64 vector from any array-like.
 std::vector<double> to_vector(nb::handle value);
 /// The element count of an ndarray as a span.

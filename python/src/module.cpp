@@ -25,6 +25,24 @@ Array to_numpy(std::vector<double> values, std::vector<std::size_t> shape) {
   return Array(owned->data(), shape.size(), shape.data(), owner);
 }
 
+ComplexArray to_numpy(std::vector<std::complex<double>> values, std::vector<std::size_t> shape) {
+  if (shape.empty()) shape = {values.size()};
+  auto* owned = new std::vector<std::complex<double>>(std::move(values));
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<std::complex<double>>*>(p); });
+  return ComplexArray(owned->data(), shape.size(), shape.data(), owner);
+}
+
+Array rows_to_numpy(const std::vector<std::vector<double>>& rows, std::size_t columns) {
+  if (!rows.empty()) columns = rows.front().size();
+  std::vector<double> flat;
+  flat.reserve(rows.size() * columns);
+  for (const auto& row : rows) {
+    if (row.size() != columns) throw InvalidArgument("rows of different lengths cannot make a 2-D array");
+    flat.insert(flat.end(), row.begin(), row.end());
+  }
+  return to_numpy(std::move(flat), {rows.size(), columns});
+}
+
 namespace {
 void raise(const char* name, const char* message) {
   nb::object cls = nb::module_::import_("nami.errors").attr(name);

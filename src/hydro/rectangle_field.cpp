@@ -214,21 +214,30 @@ struct SideValue {
   Complex phi, dphi_dy;
 };
 
-// phi_out(b, Y) and d phi_out / dY for one load case (Galerkin), 0 <= Y <= h; the derivative only for Y > c.
-SideValue galerkin_side(const SolutionState& s, const SideSeries& series, LoadCase load, double Y, bool derivative) {
+// The propagating (m = 0) part of phi_out(b, Y) and d phi_out / dY: the incident wave at x = b plus
+// the exterior coefficient a_0, times Z_0(Y) = cosh k0 Y / cosh k0 h (e^{-2 k0 h} form, finite in deep water).
+SideValue propagating_side(const SolutionState& s, LoadCase load, double Y) {
   const detail::Geometry& geo = *s.geometry;
   const LoadSolution& sol = s.loads[static_cast<std::size_t>(load)];
   const detail::LoadData& data = geo.loads[static_cast<std::size_t>(load)];
-  const double h = geo.h, c = geo.c, k0 = s.k0, K = s.omega * s.omega / geo.g;
-  const int P = s.P, Ms = series.Ms;
+  const double h = geo.h, k0 = s.k0;
   const Complex A = s.incident_amplitude();
   Complex inc_amp{};
   if (data.incident == 1) inc_amp = A * std::cos(k0 * geo.b);
   if (data.incident == -1) inc_amp = I * A * std::sin(k0 * geo.b);
-  // m = 0: exact (stored a_0 holds the V and edge parts).
   const double Z0 = std::exp(k0 * (Y - h)) * (1.0 + std::exp(-2.0 * k0 * Y)) / (1.0 + std::exp(-2.0 * k0 * h));
   const double dZ0 = k0 * std::exp(k0 * (Y - h)) * (-std::expm1(-2.0 * k0 * Y)) / (1.0 + std::exp(-2.0 * k0 * h));
-  SideValue v{(inc_amp + sol.exterior[0]) * Z0, (inc_amp + sol.exterior[0]) * dZ0};
+  return {(inc_amp + sol.exterior[0]) * Z0, (inc_amp + sol.exterior[0]) * dZ0};
+}
+
+// phi_out(b, Y) and d phi_out / dY for one load case (Galerkin), 0 <= Y <= h; the derivative only for Y > c.
+SideValue galerkin_side(const SolutionState& s, const SideSeries& series, LoadCase load, double Y, bool derivative) {
+  const detail::Geometry& geo = *s.geometry;
+  const LoadSolution& sol = s.loads[static_cast<std::size_t>(load)];
+  const double h = geo.h, c = geo.c, K = s.omega * s.omega / geo.g;
+  const int P = s.P, Ms = series.Ms;
+  // m = 0: exact (stored a_0 holds the V and edge parts).
+  SideValue v = propagating_side(s, load, Y);
   // The V part of a_m (terms ~ m^-3 for phi).
   const Eigen::VectorXd* eV = load == LoadCase::surge ? &series.e_one : load == LoadCase::rotation ? &series.e_vrot : nullptr;
   // Edge-function parts, per p: remainder (exact - model) summed term by term, model in closed form.
@@ -279,17 +288,8 @@ SideValue galerkin_side(const SolutionState& s, const SideSeries& series, LoadCa
 
 // The classical solution on x = b: its plain exterior series.
 SideValue classical_side(const SolutionState& s, LoadCase load, double Y) {
-  const detail::Geometry& geo = *s.geometry;
   const LoadSolution& sol = s.loads[static_cast<std::size_t>(load)];
-  const detail::LoadData& data = geo.loads[static_cast<std::size_t>(load)];
-  const double h = geo.h, k0 = s.k0;
-  const Complex A = s.incident_amplitude();
-  Complex inc_amp{};
-  if (data.incident == 1) inc_amp = A * std::cos(k0 * geo.b);
-  if (data.incident == -1) inc_amp = I * A * std::sin(k0 * geo.b);
-  const double Z0 = std::exp(k0 * (Y - h)) * (1.0 + std::exp(-2.0 * k0 * Y)) / (1.0 + std::exp(-2.0 * k0 * h));
-  const double dZ0 = k0 * std::exp(k0 * (Y - h)) * (-std::expm1(-2.0 * k0 * Y)) / (1.0 + std::exp(-2.0 * k0 * h));
-  SideValue v{(inc_amp + sol.exterior[0]) * Z0, (inc_amp + sol.exterior[0]) * dZ0};
+  SideValue v = propagating_side(s, load, Y);
   for (int m = 1; m < static_cast<int>(sol.exterior.size()); ++m) {
     const double km = s.exterior.k[static_cast<std::size_t>(m - 1)];
     v.phi += sol.exterior[static_cast<std::size_t>(m)] * std::cos(km * Y);

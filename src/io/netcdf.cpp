@@ -190,13 +190,12 @@ std::vector<std::string> NetcdfFile::read_strings(const std::string& path) const
   throw IoError("NetCDF variable '" + path + "' in " + path_.string() + " is not text");
 }
 
+NetcdfFile::Location NetcdfFile::attribute_owner(const std::string& variable_path) const {
+  return variable_path.empty() ? Location{id_, NC_GLOBAL} : require(variable_path);
+}
+
 std::optional<std::string> NetcdfFile::attribute(const std::string& variable_path, const std::string& name) const {
-  int group = id_, variable = NC_GLOBAL;
-  if (!variable_path.empty()) {
-    const Location at = require(variable_path);
-    group = at.group;
-    variable = at.variable;
-  }
+  const auto [group, variable] = attribute_owner(variable_path);
   nc_type type = 0;
   std::size_t length = 0;
   if (nc_inq_att(group, variable, name.c_str(), &type, &length) != NC_NOERR) return std::nullopt;
@@ -218,12 +217,7 @@ std::optional<std::string> NetcdfFile::attribute(const std::string& variable_pat
 }
 
 std::optional<double> NetcdfFile::numeric_attribute(const std::string& variable_path, const std::string& name) const {
-  int group = id_, variable = NC_GLOBAL;
-  if (!variable_path.empty()) {
-    const Location at = require(variable_path);
-    group = at.group;
-    variable = at.variable;
-  }
+  const auto [group, variable] = attribute_owner(variable_path);
   nc_type type = 0;
   std::size_t length = 0;
   if (nc_inq_att(group, variable, name.c_str(), &type, &length) != NC_NOERR) return std::nullopt;

@@ -77,6 +77,8 @@ class NetcdfFile {
   };
   [[nodiscard]] std::optional<Location> locate(const std::string& path) const;
   [[nodiscard]] Location require(const std::string& path) const;
+  /// The variable of an attribute, or the file (NC_GLOBAL) when variable_path is empty.
+  [[nodiscard]] Location attribute_owner(const std::string& variable_path) const;
 
   std::filesystem::path path_;
   int id_ = -1;
