@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/detail/json_text.hpp"
 #include "io/detail/text_table.hpp"
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
@@ -176,14 +177,8 @@ std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_csv(std::st
 
 std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_json(std::string_view text, std::string_view source,
                                                                            const RaoReadOptions& options) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string(source) + ": not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = detail::parse_json_object(text, source, "a transfer function");
   auto fail = [&](const std::string& what) { throw InvalidArgument(std::string(source) + ": " + what + " (docs/file_formats.md)"); };
-  if (!j.is_object()) fail("a transfer function is a JSON object");
   if (!j.contains("units") || !j["units"].is_object())
     fail("the object 'units' is missing: every quantity must carry its unit");
   const auto& units = j["units"];

@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/detail/json_text.hpp"
 #include "io/detail/text_table.hpp"
 #include "nami/core/check.hpp"
 
@@ -106,14 +107,8 @@ response::ScatterDiagram parse_scatter_csv(std::string_view text, std::string_vi
 }
 
 response::ScatterDiagram parse_scatter_json(std::string_view text, std::string_view source, const ScatterReadOptions& options) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string(source) + ": not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = detail::parse_json_object(text, source, "a scatter diagram");
   auto fail = [&](const std::string& what) { throw InvalidArgument(std::string(source) + ": " + what + " (docs/file_formats.md)"); };
-  if (!j.is_object()) fail("a scatter diagram is a JSON object");
   if (!j.contains("units") || !j["units"].is_object() || j["units"].value("hs", "") != "m" || j["units"].value("period", "") != "s")
     fail("'units' must give {\"hs\": \"m\", \"period\": \"s\"}");
   if (!j.contains("period_definition") || !j["period_definition"].is_string()) fail("'period_definition' (tz, t1, tp or te) is missing");

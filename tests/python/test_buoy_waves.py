@@ -131,3 +131,23 @@ def test_bad_input():
         buoy.individual_waves([0, 1, 0, -1, 0], 0.5, [0, 1], [0, 1], horizontal="slopes")
     with pytest.raises(nami.InvalidArgument, match="bin_width"):
         buoy.histogram([1.0], 0.0)
+
+
+def test_a_simulated_record_file_is_an_analysis_record(tmp_path):
+    # One record format: the file simulate_instrument writes is read by the buoy analysis reader,
+    # with the tilts rotated to earth-frame slopes by the same function as earth_frame_slopes and the
+    # pressure head turned into the hung-pressure channel p' = -rho g head [Pa].
+    s = spectra.JonswapSpectrum(1.0, 6.0)
+    env = core.Environment(9.80665, 1025.0, 20.0)
+    path = tmp_path / "g.csv"
+    r = buoy.simulate_instrument(s, "pressure-gimbal", duration=300, time_step=0.5, mean_direction=1.0,
+                                 environment=env, hang_depth=8.0, heading=0.3, path=str(path))
+    a = buoy.read_csv_record(str(path))
+    assert a["time_step"] == 0.5
+    kinds = [c[0] for c in a["channels"]]
+    assert kinds == ["hung_pressure", "slope_x", "slope_y"]
+    assert a["channels"][0][4] == pytest.approx(8.0)  # hang depth [m]
+    np.testing.assert_allclose(a["samples"][0], -1025.0 * 9.80665 * r["channels"][0], rtol=1e-11)
+    east, north = buoy.earth_frame_slopes(r["channels"][1], r["channels"][2], r["channels"][3])
+    np.testing.assert_allclose(a["samples"][1], east, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(a["samples"][2], north, rtol=1e-9, atol=1e-12)

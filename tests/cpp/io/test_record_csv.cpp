@@ -1,6 +1,7 @@
 // nami's record CSV format (io/record_csv.hpp): model-test records with unit suffixes, round trip of a
 // simulated record, plain CSVs, and malformed files.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -202,6 +203,8 @@ void simulate_then_analyze(const Case& c, std::uint64_t seed) {
     var_m0 += expected * expected;
   }
   const double hm0 = 4.0 * std::sqrt(m0), hm0_sd = 0.5 * hm0 * std::sqrt(var_m0) / m0;
+  std::printf("| %s | %llu | %.4f | %.4f | %.4f | %+.2f |\n", std::string(simulate::to_string(c.instrument)).c_str(),
+              static_cast<unsigned long long>(seed), result.hm0, hm0, hm0_sd, (result.hm0 - hm0) / hm0_sd);
   EXPECT_NEAR(result.hm0, hm0, 3.0 * hm0_sd) << simulate::to_string(c.instrument) << " seed " << seed;
   EXPECT_LT(hm0_sd / hm0, 0.05);  // the test has teeth: a 30-minute record pins Hm0 to a few per cent
 }
@@ -210,6 +213,7 @@ void simulate_then_analyze(const Case& c, std::uint64_t seed) {
 
 TEST(RecordCsv, SimulatedRecordsAnalyseBackToTheirHm0) {
   using simulate::Instrument;
+  std::printf("| instrument | seed | Hm0 analysed [m] | Hm0 of the sea's bands [m] | sd [m] | (analysed - sea) / sd |\n");
   for (const round_trip::Case c : {round_trip::Case{Instrument::displacement, buoy::Method::fourier},
                                    round_trip::Case{Instrument::pressure_gimbal, buoy::Method::fourier},
                                    round_trip::Case{Instrument::pitch_roll, buoy::Method::fourier}})
