@@ -102,12 +102,12 @@ void bind_hydro(nb::module_& m) {
       .def_prop_ro("transmission", [](const FrequencyResult& r) { return r.transmission; }, "fixed body: transmitted amplitude [-]")
       .def_prop_ro("radiated_plus",
                    [](const FrequencyResult& r) {
-                     return nb::cast(to_numpy({r.radiated_plus.begin(), r.radiated_plus.end()}, {3}));
+                     return nb::cast(to_numpy(std::vector<std::complex<double>>(r.radiated_plus.begin(), r.radiated_plus.end()), {3}));
                    },
                    "wave elevation radiated towards +x per unit motion amplitude of each mode [m/m, m/rad], at x = 0")
       .def_prop_ro("radiated_minus",
                    [](const FrequencyResult& r) {
-                     return nb::cast(to_numpy({r.radiated_minus.begin(), r.radiated_minus.end()}, {3}));
+                     return nb::cast(to_numpy(std::vector<std::complex<double>>(r.radiated_minus.begin(), r.radiated_minus.end()), {3}));
                    },
                    "towards -x")
       .def_prop_ro("convergence", [](const FrequencyResult& r) { return convergence_dict(r.convergence); },
@@ -229,8 +229,8 @@ void bind_hydro(nb::module_& m) {
         const auto out = motions(r, s.body(), s.environment(), properties(mass, kg, gyradius, height, cog_x, mooring, damping));
         nb::dict d;
         d["raos"] = forces(out.rao);
-        d["total_reflection"] = to_numpy({out.reflection.begin(), out.reflection.end()}, {2});
-        d["total_transmission"] = to_numpy({out.transmission.begin(), out.transmission.end()}, {2});
+        d["total_reflection"] = to_numpy(std::vector<std::complex<double>>(out.reflection.begin(), out.reflection.end()), {2});
+        d["total_transmission"] = to_numpy(std::vector<std::complex<double>>(out.transmission.begin(), out.transmission.end()), {2});
         d["mass_matrix"] = matrix3(out.mass);
         d["hydrostatic_stiffness"] = matrix3(out.hydrostatic);
         return d;
