@@ -188,12 +188,7 @@ std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_json(std::s
     return units[key].get<std::string>();
   };
   auto numbers = [&](const nlohmann::json& v, const std::string& what) {
-    if (!v.is_array()) fail("'" + what + "' must be an array of numbers");
-    std::vector<double> out;
-    for (const auto& x : v) {
-      if (!x.is_number()) fail("'" + what + "' must contain numbers only");
-      out.push_back(x.get<double>());
-    }
+    std::vector<double> out = detail::json_numbers(v, what, source);
     check::all_finite(out, what, "-");
     return out;
   };

@@ -113,15 +113,7 @@ response::ScatterDiagram parse_scatter_json(std::string_view text, std::string_v
     fail("'units' must give {\"hs\": \"m\", \"period\": \"s\"}");
   if (!j.contains("period_definition") || !j["period_definition"].is_string()) fail("'period_definition' (tz, t1, tp or te) is missing");
   const auto definition = period_definition_of(j["period_definition"].get<std::string>(), source);
-  auto numbers = [&](const nlohmann::json& v, const std::string& what) {
-    if (!v.is_array()) fail("'" + what + "' must be an array of numbers");
-    std::vector<double> out;
-    for (const auto& x : v) {
-      if (!x.is_number()) fail("'" + what + "' must contain numbers only");
-      out.push_back(x.get<double>());
-    }
-    return out;
-  };
+  auto numbers = [&](const nlohmann::json& v, const std::string& what) { return detail::json_numbers(v, what, source); };
   if (!j.contains("hs") || !j.contains("period")) fail("'hs' and 'period' are needed");
   const auto hs = numbers(j["hs"], "hs");
   const auto period = numbers(j["period"], "period");

@@ -18,4 +18,17 @@ nlohmann::json parse_json_object(std::string_view text, std::string_view source,
   return j;
 }
 
+std::vector<double> json_numbers(const nlohmann::json& value, std::string_view what, std::string_view source) {
+  auto fail = [&](const char* rule) {
+    throw InvalidArgument(std::string(source) + ": '" + std::string(what) + "' must " + rule + " (docs/file_formats.md)");
+  };
+  if (!value.is_array()) fail("be an array of numbers");
+  std::vector<double> out;
+  for (const auto& x : value) {
+    if (!x.is_number()) fail("contain numbers only");
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
 }  // namespace nami::io::detail
