@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/detail/json_text.hpp"
 #include "io/detail/text_table.hpp"
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
@@ -176,14 +177,8 @@ std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_csv(std::st
 
 std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_json(std::string_view text, std::string_view source,
                                                                            const RaoReadOptions& options) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string(source) + ": not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = detail::parse_json_object(text, source, "a transfer function");
   auto fail = [&](const std::string& what) { throw InvalidArgument(std::string(source) + ": " + what + " (docs/file_formats.md)"); };
-  if (!j.is_object()) fail("a transfer function is a JSON object");
   if (!j.contains("units") || !j["units"].is_object())
     fail("the object 'units' is missing: every quantity must carry its unit");
   const auto& units = j["units"];
@@ -193,12 +188,7 @@ std::shared_ptr<const response::TabulatedTransferFunction> parse_rao_json(std::s
     return units[key].get<std::string>();
   };
   auto numbers = [&](const nlohmann::json& v, const std::string& what) {
-    if (!v.is_array()) fail("'" + what + "' must be an array of numbers");
-    std::vector<double> out;
-    for (const auto& x : v) {
-      if (!x.is_number()) fail("'" + what + "' must contain numbers only");
-      out.push_back(x.get<double>());
-    }
+    std::vector<double> out = detail::json_numbers(v, what, source);
     check::all_finite(out, what, "-");
     return out;
   };

@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/detail/json_text.hpp"
 #include "io/detail/text_table.hpp"
 #include "nami/core/check.hpp"
 
@@ -106,27 +107,13 @@ response::ScatterDiagram parse_scatter_csv(std::string_view text, std::string_vi
 }
 
 response::ScatterDiagram parse_scatter_json(std::string_view text, std::string_view source, const ScatterReadOptions& options) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string(source) + ": not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = detail::parse_json_object(text, source, "a scatter diagram");
   auto fail = [&](const std::string& what) { throw InvalidArgument(std::string(source) + ": " + what + " (docs/file_formats.md)"); };
-  if (!j.is_object()) fail("a scatter diagram is a JSON object");
   if (!j.contains("units") || !j["units"].is_object() || j["units"].value("hs", "") != "m" || j["units"].value("period", "") != "s")
     fail("'units' must give {\"hs\": \"m\", \"period\": \"s\"}");
   if (!j.contains("period_definition") || !j["period_definition"].is_string()) fail("'period_definition' (tz, t1, tp or te) is missing");
   const auto definition = period_definition_of(j["period_definition"].get<std::string>(), source);
-  auto numbers = [&](const nlohmann::json& v, const std::string& what) {
-    if (!v.is_array()) fail("'" + what + "' must be an array of numbers");
-    std::vector<double> out;
-    for (const auto& x : v) {
-      if (!x.is_number()) fail("'" + what + "' must contain numbers only");
-      out.push_back(x.get<double>());
-    }
-    return out;
-  };
+  auto numbers = [&](const nlohmann::json& v, const std::string& what) { return detail::json_numbers(v, what, source); };
   if (!j.contains("hs") || !j.contains("period")) fail("'hs' and 'period' are needed");
   const auto hs = numbers(j["hs"], "hs");
   const auto period = numbers(j["period"], "period");
