@@ -17,20 +17,9 @@ namespace nami::io {
 namespace {
 
 using testing::near_relative;
+using testing::read_text;
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("nami-test-run-" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::filesystem::path fresh_dir(const std::string& name) { return testing::fresh_dir("nami-test-run", name); }
 
 TEST(Run, BuiltinCaseWritesItsFolder) {
   const auto parent = fresh_dir("builtin");

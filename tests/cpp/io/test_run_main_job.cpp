@@ -25,20 +25,9 @@ namespace nami::io {
 namespace {
 
 using testing::near_relative;
+using testing::read_text;
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("nami-test-mainjob-" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::filesystem::path fresh_dir(const std::string& name) { return testing::fresh_dir("nami-test-mainjob", name); }
 
 // A CSV of numbers (comment lines '#' skipped) as rows of doubles, and its header.
 struct Csv {
@@ -56,10 +45,7 @@ Csv read_csv(const std::filesystem::path& p) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    const auto cells = testing::split_csv_line(line);
     if (csv.header.empty()) {
       csv.header = cells;
       continue;

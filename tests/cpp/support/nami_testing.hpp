@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "nami/core/error.hpp"
 
 namespace nami::testing {
@@ -40,6 +42,32 @@ inline std::filesystem::path shared_data_dir() {
   return std::filesystem::exists(p) ? p : std::filesystem::path{};
 }
 
+/// The comma-separated fields of one CSV line (a trailing comma gives a trailing empty field).
+inline std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+/// A whole text file.
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// An empty scratch folder <tmp>/<prefix>-<pid>/<name>, emptied if it exists.
+inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 /// Rows of a reference CSV as maps from column name to text.
 inline std::vector<std::map<std::string, std::string>> read_reference_csv(const std::string& name) {
   std::ifstream in(reference_dir() / name);
@@ -49,11 +77,7 @@ inline std::vector<std::map<std::string, std::string>> read_reference_csv(const 
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) fields.push_back(field);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();  // a trailing empty field
+    const auto fields = split_csv_line(line);
     if (header.empty()) {
       header = fields;
       continue;
