@@ -11,25 +11,23 @@
 namespace nami::io::detail {
 namespace {
 
+// Why the stage cannot run, empty when it can; drift_available: the case's tables or the hydrodynamics stage's.
+std::string missing_input(const Case& c, bool drift_available) {
+  if (!drift_available) return "the case gives no drift coefficients ([[structure.drift]])";
+  if (!c.mooring) return "the case gives no mooring ([structure.mooring])";
+  if (c.seas.sea_states.empty()) return "the case gives no sea states ([[seas.sea_state]])";
+  return {};
+}
+
 class SlowDriftStage : public Stage {
  public:
   [[nodiscard]] std::string id() const override { return "slow_drift"; }
   [[nodiscard]] std::string title() const override { return "Mean and slow drift in the sea states"; }
-  [[nodiscard]] std::string skip_reason(const Case& c) const override {
-    if (c.drift.empty()) return "the case gives no drift coefficients ([[structure.drift]])";
-    if (!c.mooring) return "the case gives no mooring ([structure.mooring])";
-    if (c.seas.sea_states.empty()) return "the case gives no sea states ([[seas.sea_state]])";
-    return {};
-  }
+  [[nodiscard]] std::string skip_reason(const Case& c) const override { return missing_input(c, !c.drift.empty()); }
 
   // Without drift tables in the case, the hydrodynamics stage's drift coefficients (when it ran).
   [[nodiscard]] std::string skip_reason(const Case& c, const RunContext& context) const override {
-    if (c.drift.empty() && context.hydrodynamics) {
-      if (!c.mooring)
-        return "the case gives no mooring ([structure.mooring]); the mean drift forces are in the statistics stage";
-      if (!c.seas.sea_states.empty()) return {};
-    }
-    return skip_reason(c);
+    return missing_input(c, !c.drift.empty() || context.hydrodynamics);
   }
   [[nodiscard]] StageOutput run(const Case& c, const std::filesystem::path& folder, RunContext& context) const override {
     if (!c.drift.empty() || !context.hydrodynamics) return run(c, folder);
