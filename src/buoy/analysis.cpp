@@ -122,7 +122,9 @@ DirectionalAnalysis analyze(const Record& input, const AnalysisOptions& o) {
     if (m.valid) {
       BandArray array;  // only the array estimators read the transfer functions (uses_band_array)
       array.triplet = triplet;
-      if (needs_array) array = band_array(spectra, b, m, record.channels, o.environment, grid, o.moments.normalisation);
+      if (needs_array)
+        array = band_array(spectra, b, m, record.channels, o.environment, grid, o.moments.normalisation,
+                           /*with_transfer=*/o.method == Method::emep);
       BandEstimate e = estimate(o.method, m, array, grid, o.estimator);
       for (std::size_t j = 0; j < nd; ++j) out.distribution[b * nd + j] = e.density[j] * deg_to_rad;
       diagnostics = e.diagnostics;

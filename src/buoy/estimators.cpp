@@ -17,8 +17,6 @@ namespace {
 
 using complex = std::complex<double>;
 
-double cell(std::span<const double> theta) { return two_pi / static_cast<double>(theta.size()); }
-
 // Scales D so that sum D dtheta = 1; returns the sum before scaling.
 double normalise(std::vector<double>& d, double dtheta) {
   double sum = 0.0;
@@ -45,11 +43,36 @@ Matrix as_matrix(const BandArray& b) {
   return G;
 }
 
+// h^H W h = sum_kl Re(M_kl) v_k v_l with M = C^H W C, C_i = (a_i, b_i, s_i) the channels' bases and
+// v = (1, cos theta, sin theta): a trigonometric polynomial of order 2, evaluated from the grid's cos and sin
+// of theta and 2 theta (6 terms per direction instead of one complex product per channel pair).
+void quadratic_form_of_basis(const BandArray& b, const Matrix& W, const DirectionGrid& grid, std::vector<double>& quad) {
+  const auto n = static_cast<Eigen::Index>(b.channels);
+  Eigen::Matrix3cd M = Eigen::Matrix3cd::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const TransferBasis& ci = b.basis[static_cast<std::size_t>(i)];
+    const complex left[3] = {std::conj(ci.a), std::conj(ci.b), std::conj(ci.s)};
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const TransferBasis& cj = b.basis[static_cast<std::size_t>(j)];
+      const complex right[3] = {cj.a, cj.b, cj.s};
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) M(k, l) += left[k] * W(i, j) * right[l];
+    }
+  }
+  const double r00 = M(0, 0).real(), r11 = M(1, 1).real(), r22 = M(2, 2).real();
+  const double r01 = M(0, 1).real(), r02 = M(0, 2).real(), r12 = M(1, 2).real();
+  // c^2 = (1 + cos 2t)/2, s^2 = (1 - cos 2t)/2, c s = sin 2t / 2.
+  const double c0 = r00 + 0.5 * (r11 + r22), c1 = 2.0 * r01, s1 = 2.0 * r02, c2 = 0.5 * (r11 - r22), s2 = r12;
+  for (std::size_t q = 0; q < grid.size(); ++q)
+    quad[q] = c0 + c1 * grid.cos1[q] + s1 * grid.sin1[q] + c2 * grid.cos2[q] + s2 * grid.sin2[q];
+}
+
 // 1 / (h^H G^{-1} h) on the grid, normalised. Channels are scaled to unit diagonal (Capon's estimate
 // is invariant to it) and a loading of 1e-9 of the diagonal keeps rank-deficient matrices (a
 // long-crested sea) invertible; `loading` reports any extra loading needed.
-std::vector<double> capon(const BandArray& b, const Matrix& G, std::size_t points, double& loading) {
+std::vector<double> capon(const BandArray& b, const Matrix& G, const DirectionGrid& grid, double& loading) {
   const auto n = static_cast<Eigen::Index>(b.channels);
+  const std::size_t points = grid.size();
   Eigen::VectorXd scale(n);
   for (Eigen::Index i = 0; i < n; ++i) scale[i] = 1.0 / std::sqrt(std::max(G(i, i).real(), 1e-300));
   Matrix Gs = scale.asDiagonal() * G * scale.asDiagonal();
@@ -61,23 +84,27 @@ std::vector<double> capon(const BandArray& b, const Matrix& G, std::size_t point
     loading *= 10.0;
   }
   const Matrix inverse = ldlt.solve(Matrix::Identity(n, n));
-  // h^H W h with W = inverse Hermitian: sum_i W_ii |h_i|^2 + 2 Re sum_{i<j} conj(h_i) W_ij h_j, accumulated
-  // over all directions at once per (i, j) (contiguous rows of the transfer functions; the 3 x 3 of a
-  // triplet through Eigen's dynamic-size products per direction cost 10x more).
   std::vector<double> quad(points, 0.0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const complex* hi = &b.transfer[static_cast<std::size_t>(i) * points];
-    const double wii = inverse(i, i).real() * scale[i] * scale[i];
-    for (std::size_t q = 0; q < points; ++q) quad[q] += wii * std::norm(hi[q]);
-    for (Eigen::Index j = i + 1; j < n; ++j) {
-      const complex* hj = &b.transfer[static_cast<std::size_t>(j) * points];
-      const complex w = 2.0 * scale[i] * scale[j] * inverse(i, j);
-      const double wr = w.real(), wi = w.imag();
-      for (std::size_t q = 0; q < points; ++q) {
-        // Re(conj(h_i) w h_j) with conj(h_i) h_j = (x, y): x wr - y wi.
-        const double x = hi[q].real() * hj[q].real() + hi[q].imag() * hj[q].imag();
-        const double y = hi[q].real() * hj[q].imag() - hi[q].imag() * hj[q].real();
-        quad[q] += x * wr - y * wi;
+  if (!b.basis.empty()) {
+    quadratic_form_of_basis(b, scale.asDiagonal() * inverse * scale.asDiagonal(), grid, quad);
+  } else {
+    // h^H W h with W = inverse Hermitian: sum_i W_ii |h_i|^2 + 2 Re sum_{i<j} conj(h_i) W_ij h_j, accumulated
+    // over all directions at once per (i, j) (contiguous rows of the transfer functions; the 3 x 3 of a
+    // triplet through Eigen's dynamic-size products per direction cost 10x more).
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const complex* hi = &b.transfer[static_cast<std::size_t>(i) * points];
+      const double wii = inverse(i, i).real() * scale[i] * scale[i];
+      for (std::size_t q = 0; q < points; ++q) quad[q] += wii * std::norm(hi[q]);
+      for (Eigen::Index j = i + 1; j < n; ++j) {
+        const complex* hj = &b.transfer[static_cast<std::size_t>(j) * points];
+        const complex w = 2.0 * scale[i] * scale[j] * inverse(i, j);
+        const double wr = w.real(), wi = w.imag();
+        for (std::size_t q = 0; q < points; ++q) {
+          // Re(conj(h_i) w h_j) with conj(h_i) h_j = (x, y): x wr - y wi.
+          const double x = hi[q].real() * hj[q].real() + hi[q].imag() * hj[q].imag();
+          const double y = hi[q].real() * hj[q].imag() - hi[q].imag() * hj[q].real();
+          quad[q] += x * wr - y * wi;
+        }
       }
     }
   }
@@ -86,10 +113,38 @@ std::vector<double> capon(const BandArray& b, const Matrix& G, std::size_t point
 }
 
 // Model cross-spectral matrix of a distribution: sum_q D_q dtheta h(theta_q) h(theta_q)^H.
-Matrix model_matrix(const BandArray& b, const std::vector<double>& d, double dtheta) {
+Matrix model_matrix(const BandArray& b, const std::vector<double>& d, double dtheta, const DirectionGrid& grid) {
   const auto n = static_cast<Eigen::Index>(b.channels);
   Matrix G = Matrix::Zero(n, n);
   const std::size_t points = d.size();
+  if (!b.basis.empty()) {
+    // G_ij = sum_kl C_ik conj(C_jl) m_kl with the moments m_kl = dtheta sum_q D_q v_k v_l, v = (1, cos, sin).
+    double m[3][3] = {};
+    for (std::size_t q = 0; q < points; ++q) {
+      const double c = grid.cos1[q], s = grid.sin1[q], w = d[q];
+      m[0][0] += w;
+      m[0][1] += w * c;
+      m[0][2] += w * s;
+      m[1][1] += w * c * c;
+      m[1][2] += w * c * s;
+      m[2][2] += w * s * s;
+    }
+    m[1][0] = m[0][1];
+    m[2][0] = m[0][2];
+    m[2][1] = m[1][2];
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = i; j < n; ++j) {
+        const TransferBasis& ci = b.basis[static_cast<std::size_t>(i)];
+        const TransferBasis& cj = b.basis[static_cast<std::size_t>(j)];
+        const complex left[3] = {ci.a, ci.b, ci.s}, right[3] = {std::conj(cj.a), std::conj(cj.b), std::conj(cj.s)};
+        complex sum(0.0, 0.0);
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) sum += left[k] * right[l] * m[k][l];
+        G(i, j) = dtheta * sum;
+        G(j, i) = std::conj(G(i, j));
+      }
+    return G;
+  }
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i; j < n; ++j) {  // Hermitian: the upper triangle, mirrored
       const complex* hi = &b.transfer[static_cast<std::size_t>(i) * points];
@@ -455,7 +510,7 @@ BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMo
 
 BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMoments& m,
                      std::span<const Channel> channels, const Environment& env, const DirectionGrid& grid,
-                     Normalisation normalisation) {
+                     Normalisation normalisation, bool with_transfer) {
   const std::size_t points = grid.size();
   check::same_size(spectra.channels, channels.size(), "cross-spectra channels", "channels");
   BandArray b;
@@ -466,12 +521,24 @@ BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMo
     for (std::size_t j = 0; j < b.channels; ++j) b.spectra[i * b.channels + j] = spectra.at(band, i, j) / energy;
   const bool triplet = find_triplet(channels).found();
   b.triplet = triplet;
+  auto scale_of = [&](std::size_t i) {
+    return (triplet && normalisation == Normalisation::measured && !is_elevation_like(channels[i].kind) && m.check_factor > 0.0)
+               ? m.check_factor
+               : 1.0;
+  };
+  for (std::size_t i = 0; i < b.channels; ++i) {
+    const auto basis = transfer_basis(channels[i], env, m.omega, m.k);
+    if (!basis) {
+      b.basis.clear();
+      break;
+    }
+    const double scale = scale_of(i);
+    b.basis.push_back({scale * basis->a, scale * basis->b, scale * basis->s});
+  }
+  if (!with_transfer && !b.basis.empty()) return b;
   b.transfer.resize(b.channels * points);
   for (std::size_t i = 0; i < b.channels; ++i) {
-    const double scale = (triplet && normalisation == Normalisation::measured && !is_elevation_like(channels[i].kind) &&
-                          m.check_factor > 0.0)
-                             ? m.check_factor
-                             : 1.0;
+    const double scale = scale_of(i);
     const std::span<complex> row(&b.transfer[i * points], points);
     transfer_at_directions(channels[i], env, m.omega, m.k, grid.cos1, grid.sin1, row);
     for (complex& v : row) v = scale * v;
@@ -480,22 +547,29 @@ BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMo
 }
 
 BandEstimate maximum_likelihood(const BandArray& b, std::span<const double> theta) {
-  check_direction_grid(theta);
+  return maximum_likelihood(b, DirectionGrid(theta));
+}
+
+BandEstimate maximum_likelihood(const BandArray& b, const DirectionGrid& grid) {
   BandEstimate e;
   double loading = 0.0;
-  e.density = capon(b, as_matrix(b), theta.size(), loading);
-  normalise(e.density, cell(theta));
+  e.density = capon(b, as_matrix(b), grid, loading);
+  normalise(e.density, grid.cell());
   e.diagnostics.residual = loading > 1e-9 ? loading : 0.0;
   return e;
 }
 
 BandEstimate iterated_maximum_likelihood(const BandArray& b, std::span<const double> theta, const EstimatorOptions& o) {
-  check_direction_grid(theta);
+  return iterated_maximum_likelihood(b, DirectionGrid(theta), o);
+}
+
+BandEstimate iterated_maximum_likelihood(const BandArray& b, const DirectionGrid& grid, const EstimatorOptions& o) {
   check::positive(o.relaxation, "relaxation", "-");
   check::positive(o.tolerance, "tolerance", "-");
-  const double dtheta = cell(theta);
+  const std::span<const double> theta = grid.theta;
+  const double dtheta = grid.cell();
   double loading = 0.0;
-  std::vector<double> mlm = capon(b, as_matrix(b), theta.size(), loading);
+  std::vector<double> mlm = capon(b, as_matrix(b), grid, loading);
   normalise(mlm, dtheta);
   const double peak = *std::max_element(mlm.begin(), mlm.end());
   BandEstimate e;
@@ -505,7 +579,7 @@ BandEstimate iterated_maximum_likelihood(const BandArray& b, std::span<const dou
   // and grows back by 1.5 (up to `relaxation`) while it falls.
   double gain = o.relaxation, previous = std::numeric_limits<double>::infinity();
   for (int it = 1; it <= o.max_iterations; ++it) {
-    std::vector<double> t = capon(b, model_matrix(b, e.density, dtheta), theta.size(), loading);
+    std::vector<double> t = capon(b, model_matrix(b, e.density, dtheta, grid), grid, loading);
     normalise(t, dtheta);
     double change = 0.0, residual = 0.0;
     std::vector<double> next(theta.size());
@@ -638,8 +712,8 @@ BandEstimate estimate(Method method, const BandMoments& m, const BandArray& b, c
       return fourier_estimate(std::span(h).first(4), w, grid);
     }
     case Method::mem: need(2); return maximum_entropy(h[0], h[1], grid);
-    case Method::mlm: return maximum_likelihood(b, theta);
-    case Method::imlm: return iterated_maximum_likelihood(b, theta, o);
+    case Method::mlm: return maximum_likelihood(b, grid);
+    case Method::imlm: return iterated_maximum_likelihood(b, grid, o);
     case Method::emep:
       if (b.triplet) {
         need(2);

@@ -19,6 +19,7 @@ std::string pct(double fraction) { return check::format_number(std::round(fracti
 // Robust standard deviation 1.4826 MAD of the finite values.
 double robust_sigma(const std::vector<double>& x, double centre) {
   std::vector<double> deviation;
+  deviation.reserve(x.size());
   for (double v : x)
     if (std::isfinite(v)) deviation.push_back(std::abs(v - centre));
   return 1.4826 * upper_median(deviation);
@@ -83,6 +84,13 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     report.passed = report.passed && passed;
   };
   std::vector<std::vector<double>> repaired = record.samples;
+  // Samples smaller in magnitude than every fill value cannot be one (a branch the predictor always gets right,
+  // instead of a search of the fill values per sample).
+  double fill_floor = std::numeric_limits<double>::infinity();
+  for (double f : o.fill_values) fill_floor = std::min(fill_floor, std::abs(f));
+  auto is_fill = [&](double v) {
+    return !(std::abs(v) < fill_floor) && std::find(o.fill_values.begin(), o.fill_values.end(), v) != o.fill_values.end();
+  };
   for (std::size_t c = 0; c < record.channels.size(); ++c) {
     const std::string name = record.channels[c].name.empty() ? std::string(to_string(record.channels[c].kind))
                                                              : record.channels[c].name;
@@ -90,7 +98,7 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     // Missing samples and gaps.
     std::size_t missing = 0, longest = 0, run = 0;
     for (double& v : x) {
-      if (std::find(o.fill_values.begin(), o.fill_values.end(), v) != o.fill_values.end()) v = std::nan("");
+      if (is_fill(v)) v = std::nan("");
       if (!std::isfinite(v)) {
         ++missing;
         longest = std::max(longest, ++run);
@@ -107,6 +115,7 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     if (missing == n) continue;
     // Spikes: robust outliers from the median.
     std::vector<double> finite;
+    finite.reserve(n - missing);
     for (double v : x)
       if (std::isfinite(v)) finite.push_back(v);
     const double centre = upper_median(finite), sigma = robust_sigma(x, centre);
@@ -142,6 +151,7 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
         num(out_of_range) + " samples outside [" + num(lo) + ", " + num(hi) + "] " + std::string(unit_of(record.channels[c].kind)));
     // Rate of change: robust outliers of the first differences.
     std::vector<double> differences;
+    differences.reserve(n);
     for (std::size_t i = 1; i < n; ++i)
       if (std::isfinite(x[i]) && std::isfinite(x[i - 1])) differences.push_back(x[i] - x[i - 1]);
     const double dsigma = robust_sigma(differences, upper_median(differences));

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "nami/core/check.hpp"
 #include "nami/waves/pressure_transfer.hpp"
@@ -112,44 +113,48 @@ std::complex<double> transfer(const Channel& c, const Environment& env, double o
   return value[0];
 }
 
+std::optional<TransferBasis> transfer_basis(const Channel& c, const Environment& env, double omega, double k) {
+  if (c.x != 0.0 || c.y != 0.0) return std::nullopt;  // the phase e^{i k (x cos + y sin)} is not of first order
+  const double h = env.depth, rho_g = env.rho * env.g;
+  const complex zero(0.0, 0.0);
+  auto constant = [&](complex a) { return TransferBasis{a, zero, zero}; };
+  auto along_x = [&](complex b) { return TransferBasis{zero, b, zero}; };
+  auto along_y = [&](complex s) { return TransferBasis{zero, zero, s}; };
+  switch (c.kind) {
+    case ChannelKind::elevation: return constant({1.0, 0.0});
+    case ChannelKind::heave_acceleration: return constant({-omega * omega, 0.0});
+    case ChannelKind::slope_x: return along_x({0.0, k});
+    case ChannelKind::slope_y: return along_y({0.0, k});
+    case ChannelKind::displacement_x: return along_x({0.0, cosh_over_sinh(k, h, 0.0)});
+    case ChannelKind::displacement_y: return along_y({0.0, cosh_over_sinh(k, h, 0.0)});
+    case ChannelKind::pressure: return constant({rho_g * waves::pressure_response_factor(k, h, c.z), 0.0});
+    case ChannelKind::hung_pressure: return constant({-rho_g * waves::hung_pressure_transfer(k, h, c.hang_depth), 0.0});
+    case ChannelKind::velocity_x: return along_x({omega * cosh_over_sinh(k, h, c.z), 0.0});
+    case ChannelKind::velocity_y: return along_y({omega * cosh_over_sinh(k, h, c.z), 0.0});
+    case ChannelKind::velocity_z: return constant({0.0, -omega * sinh_ratio(k, h, c.z)});
+    default: return std::nullopt;  // curvatures: second order in cos, sin
+  }
+}
+
 void transfer_at_directions(const Channel& c, const Environment& env, double omega, double k,
                             std::span<const double> cos_theta, std::span<const double> sin_theta,
                             std::span<std::complex<double>> out) {
   check::same_size(sin_theta.size(), cos_theta.size(), "sin theta", "cos theta");
   check::same_size(out.size(), cos_theta.size(), "transfer values", "directions");
-  const double h = env.depth, rho_g = env.rho * env.g;
-  // The factor of each kind that does not depend on direction, once for every direction.
-  double f = 0.0;
-  switch (c.kind) {
-    case ChannelKind::displacement_x:
-    case ChannelKind::displacement_y: f = cosh_over_sinh(k, h, 0.0); break;
-    case ChannelKind::pressure: f = rho_g * waves::pressure_response_factor(k, h, c.z); break;
-    case ChannelKind::hung_pressure: f = -rho_g * waves::hung_pressure_transfer(k, h, c.hang_depth); break;
-    case ChannelKind::velocity_x:
-    case ChannelKind::velocity_y: f = omega * cosh_over_sinh(k, h, c.z); break;
-    case ChannelKind::velocity_z: f = -omega * sinh_ratio(k, h, c.z); break;
-    default: break;
-  }
-  // One loop per kind (the kind is fixed for all directions): no branch inside the loop over directions.
   const std::size_t n = cos_theta.size();
-  auto fill = [&](auto value_at) {
-    for (std::size_t q = 0; q < n; ++q) out[q] = value_at(cos_theta[q], sin_theta[q]);
-  };
-  switch (c.kind) {
-    case ChannelKind::elevation: fill([](double, double) { return complex(1.0, 0.0); }); break;
-    case ChannelKind::heave_acceleration: fill([&](double, double) { return complex(-omega * omega, 0.0); }); break;
-    case ChannelKind::slope_x: fill([&](double cs, double) { return complex(0.0, k * cs); }); break;
-    case ChannelKind::slope_y: fill([&](double, double sn) { return complex(0.0, k * sn); }); break;
-    case ChannelKind::curvature_xx: fill([&](double cs, double) { return complex(-k * k * cs * cs, 0.0); }); break;
-    case ChannelKind::curvature_xy: fill([&](double cs, double sn) { return complex(-k * k * cs * sn, 0.0); }); break;
-    case ChannelKind::curvature_yy: fill([&](double, double sn) { return complex(-k * k * sn * sn, 0.0); }); break;
-    case ChannelKind::displacement_x: fill([&](double cs, double) { return complex(0.0, f * cs); }); break;
-    case ChannelKind::displacement_y: fill([&](double, double sn) { return complex(0.0, f * sn); }); break;
-    case ChannelKind::pressure:
-    case ChannelKind::hung_pressure: fill([&](double, double) { return complex(f, 0.0); }); break;
-    case ChannelKind::velocity_x: fill([&](double cs, double) { return complex(f * cs, 0.0); }); break;
-    case ChannelKind::velocity_y: fill([&](double, double sn) { return complex(f * sn, 0.0); }); break;
-    case ChannelKind::velocity_z: fill([&](double, double) { return complex(0.0, f); }); break;
+  // The kind's factors (and its depth factor) once for all directions, from the channel at the reference point.
+  Channel at_reference = c;
+  at_reference.x = at_reference.y = 0.0;
+  if (const auto basis = transfer_basis(at_reference, env, omega, k)) {
+    const auto [a, b, s] = *basis;
+    for (std::size_t q = 0; q < n; ++q) out[q] = a + b * cos_theta[q] + s * sin_theta[q];
+  } else {
+    const double kk = k * k;
+    for (std::size_t q = 0; q < n; ++q) {
+      const double cs = cos_theta[q], sn = sin_theta[q];
+      const double curvature = c.kind == ChannelKind::curvature_xx ? cs * cs : c.kind == ChannelKind::curvature_xy ? cs * sn : sn * sn;
+      out[q] = complex(-kk * curvature, 0.0);
+    }
   }
   if (c.x != 0.0 || c.y != 0.0)  // a sensor off the reference point: the phase of the wave there
     for (std::size_t q = 0; q < n; ++q) out[q] *= std::polar(1.0, k * (c.x * cos_theta[q] + c.y * sin_theta[q]));

@@ -92,20 +92,27 @@ struct BandArray {
   std::size_t channels = 0;
   bool triplet = false;                        ///< a heave / east / north triplet (EMEP then fits c1, c2)
   std::vector<std::complex<double>> spectra;   ///< G_ij / S, [i][j]
-  std::vector<std::complex<double>> transfer;  ///< H_i(theta_q), [i][q]
+  std::vector<std::complex<double>> transfer;  ///< H_i(theta_q), [i][q] (empty when not asked for and basis is set)
+  /// [i] when every channel is of first order at the reference point (transfer_basis): h^H W h and the model
+  /// matrix are then trigonometric polynomials of order 2 in theta, summed in closed form per band.
+  std::vector<TransferBasis> basis;
 };
 BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMoments& moments,
                      std::span<const Channel> channels, const Environment& environment, std::span<const double> theta,
                      Normalisation normalisation);
+/// with_transfer = false leaves the transfer array empty when the basis is set (MLM and IMLM read only the basis).
 BandArray band_array(const CrossSpectra& spectra, std::size_t band, const BandMoments& moments,
                      std::span<const Channel> channels, const Environment& environment, const DirectionGrid& grid,
-                     Normalisation normalisation);
+                     Normalisation normalisation, bool with_transfer = true);
 
 /// MLM: D proportional to 1 / (h^H G^{-1} h). Residual: the relative diagonal loading used (0 when none).
 BandEstimate maximum_likelihood(const BandArray& band, std::span<const double> theta);
+BandEstimate maximum_likelihood(const BandArray& band, const DirectionGrid& grid);
 /// IMLM. Residual: max |D_MLM - T(D)| / max D_MLM at the last iteration. Converged when it is
 /// <= tolerance, or when the iteration is stationary (max change < 1e-2 tolerance: clipping at 0 active).
 BandEstimate iterated_maximum_likelihood(const BandArray& band, std::span<const double> theta,
+                                         const EstimatorOptions& options = {});
+BandEstimate iterated_maximum_likelihood(const BandArray& band, const DirectionGrid& grid,
                                          const EstimatorOptions& options = {});
 /// EMEP on the equations of the cross-spectra (any array). Residual: rms of the scaled equations.
 BandEstimate extended_maximum_entropy(const BandArray& band, std::span<const double> theta,

@@ -65,6 +65,14 @@ void transfer_at_directions(const Channel& channel, const Environment& environme
                             std::span<const double> cos_theta, std::span<const double> sin_theta,
                             std::span<std::complex<double>> out);
 
+/// H(theta) = a + b cos theta + s sin theta: the transfer function of a first-order kind at the reference point.
+struct TransferBasis {
+  std::complex<double> a, b, s;
+};
+/// The basis of a channel at x = y = 0 whose kind is of first order in (cos theta, sin theta): every kind but
+/// the curvatures. None for the curvatures or a sensor off the reference point (its phase is not of first order).
+std::optional<TransferBasis> transfer_basis(const Channel& channel, const Environment& environment, double omega, double k);
+
 /// Channels whose |H| does not depend on direction (elevation, heave acceleration, pressures,
 /// vertical velocity): they give the frequency spectrum S(omega) = G_ii / |H_i|^2.
 bool is_elevation_like(ChannelKind kind);

@@ -220,6 +220,33 @@ TEST(Estimators, MaximumLikelihoodAndItsIterationOnExactCrossSpectra) {
   for (std::size_t q = 0; q < theta.size(); ++q) EXPECT_NEAR(t.density[q], mlm.density[q], 1e-9);
 }
 
+// With the channels' first-order bases (H = a + b cos + s sin), Capon's h^H W h and IMLM's model matrix are
+// summed in closed form; they must equal the per-direction sums over the transfer array (the path of any
+// other array) to rounding, on a triplet with unequal gains and a phase (displacements in finite depth).
+TEST(Estimators, ClosedFormTripletSumsEqualThePerDirectionSums) {
+  const auto theta = grid(180, 0.3);
+  BandArray per_direction = exact_triplet(6.0, -2.2, theta);
+  const TransferBasis basis[3] = {{complex(1.0, 0.0), 0.0, 0.0}, {0.0, complex(0.0, 1.0), 0.0}, {0.0, 0.0, complex(0.0, 1.0)}};
+  // The same array scaled per channel (a check-factor-like gain and a complex sensor constant).
+  const complex gain[3] = {complex(1.0, 0.0), complex(1.3, 0.0), complex(0.8, 0.4)};
+  for (int i = 0; i < 3; ++i)
+    for (std::size_t q = 0; q < theta.size(); ++q) per_direction.transfer[i * theta.size() + q] *= gain[i];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) per_direction.spectra[i * 3 + j] *= gain[i] * std::conj(gain[j]);
+  BandArray closed_form = per_direction;
+  for (int i = 0; i < 3; ++i) closed_form.basis.push_back({gain[i] * basis[i].a, gain[i] * basis[i].b, gain[i] * basis[i].s});
+  const DirectionGrid g(theta);
+  const auto a = maximum_likelihood(per_direction, g), b = maximum_likelihood(closed_form, g);
+  EstimatorOptions o;
+  const auto ia = iterated_maximum_likelihood(per_direction, g, o), ib = iterated_maximum_likelihood(closed_form, g, o);
+  EXPECT_EQ(ia.diagnostics.iterations, ib.diagnostics.iterations);
+  const double peak = *std::max_element(a.density.begin(), a.density.end());
+  for (std::size_t q = 0; q < theta.size(); ++q) {
+    EXPECT_NEAR(b.density[q], a.density[q], 1e-12 * peak);
+    EXPECT_NEAR(ib.density[q], ia.density[q], 1e-10 * peak);
+  }
+}
+
 TEST(Estimators, InvalidInput) {
   std::vector<double> bad = grid(4);
   std::vector<complex> h{0.5, 0.2};
