@@ -67,37 +67,47 @@ void quadratic_form_of_basis(const BandArray& b, const Matrix& W, const Directio
     quad[q] = c0 + c1 * grid.cos1[q] + s1 * grid.sin1[q] + c2 * grid.cos2[q] + s2 * grid.sin2[q];
 }
 
+// W = S (S G S + loading I)^{-1} S, S = diag(G_ii^-1/2): the loaded inverse of the channels scaled to unit
+// diagonal. Fixed-size for a triplet (no allocation per band), dynamic otherwise.
+template <class Mat>
+Matrix scaled_loaded_inverse(const Matrix& input, double& loading) {
+  const Mat G = input;
+  const Eigen::Index n = G.rows();
+  Eigen::Matrix<double, Mat::RowsAtCompileTime, 1> scale(n);
+  for (Eigen::Index i = 0; i < n; ++i) scale[i] = 1.0 / std::sqrt(std::max(G(i, i).real(), 1e-300));
+  const Mat Gs = scale.asDiagonal() * G * scale.asDiagonal();
+  loading = 1e-9;
+  Eigen::LDLT<Mat> ldlt;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    ldlt.compute(Gs + loading * Mat::Identity(n, n));
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().real().minCoeff() > 0.0) break;
+    loading *= 10.0;
+  }
+  const Mat inverse = ldlt.solve(Mat::Identity(n, n));
+  return scale.asDiagonal() * inverse * scale.asDiagonal();
+}
+
 // 1 / (h^H G^{-1} h) on the grid, normalised. Channels are scaled to unit diagonal (Capon's estimate
 // is invariant to it) and a loading of 1e-9 of the diagonal keeps rank-deficient matrices (a
 // long-crested sea) invertible; `loading` reports any extra loading needed.
 std::vector<double> capon(const BandArray& b, const Matrix& G, const DirectionGrid& grid, double& loading) {
   const auto n = static_cast<Eigen::Index>(b.channels);
   const std::size_t points = grid.size();
-  Eigen::VectorXd scale(n);
-  for (Eigen::Index i = 0; i < n; ++i) scale[i] = 1.0 / std::sqrt(std::max(G(i, i).real(), 1e-300));
-  Matrix Gs = scale.asDiagonal() * G * scale.asDiagonal();
-  loading = 1e-9;
-  Eigen::LDLT<Matrix> ldlt;
-  for (int attempt = 0; attempt < 12; ++attempt) {
-    ldlt.compute(Gs + loading * Matrix::Identity(n, n));
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().real().minCoeff() > 0.0) break;
-    loading *= 10.0;
-  }
-  const Matrix inverse = ldlt.solve(Matrix::Identity(n, n));
+  const Matrix W = n == 3 ? scaled_loaded_inverse<Eigen::Matrix3cd>(G, loading) : scaled_loaded_inverse<Matrix>(G, loading);
   std::vector<double> quad(points, 0.0);
   if (!b.basis.empty()) {
-    quadratic_form_of_basis(b, scale.asDiagonal() * inverse * scale.asDiagonal(), grid, quad);
+    quadratic_form_of_basis(b, W, grid, quad);
   } else {
-    // h^H W h with W = inverse Hermitian: sum_i W_ii |h_i|^2 + 2 Re sum_{i<j} conj(h_i) W_ij h_j, accumulated
+    // h^H W h with W Hermitian: sum_i W_ii |h_i|^2 + 2 Re sum_{i<j} conj(h_i) W_ij h_j, accumulated
     // over all directions at once per (i, j) (contiguous rows of the transfer functions; the 3 x 3 of a
     // triplet through Eigen's dynamic-size products per direction cost 10x more).
     for (Eigen::Index i = 0; i < n; ++i) {
       const complex* hi = &b.transfer[static_cast<std::size_t>(i) * points];
-      const double wii = inverse(i, i).real() * scale[i] * scale[i];
+      const double wii = W(i, i).real();
       for (std::size_t q = 0; q < points; ++q) quad[q] += wii * std::norm(hi[q]);
       for (Eigen::Index j = i + 1; j < n; ++j) {
         const complex* hj = &b.transfer[static_cast<std::size_t>(j) * points];
-        const complex w = 2.0 * scale[i] * scale[j] * inverse(i, j);
+        const complex w = 2.0 * W(i, j);
         const double wr = w.real(), wi = w.imag();
         for (std::size_t q = 0; q < points; ++q) {
           // Re(conj(h_i) w h_j) with conj(h_i) h_j = (x, y): x wr - y wi.
@@ -182,19 +192,28 @@ struct Equations {
   bool harmonics = false;  // weight[2n], weight[2n+1] are cos (n+1) theta, sin (n+1) theta: the fit's own basis
 };
 
+// One order's fit: D = exp(p.g) / Z on the grid, its residual r = integral D w - y and cost |r|^2.
+struct OrderFit {
+  Eigen::VectorXd p;
+  std::vector<double> d;
+  Eigen::VectorXd r;
+  double cost = 0.0;
+  bool converged = false;
+  int iterations = 0;
+};
+
 BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, const EstimatorOptions& o) {
   const std::size_t points = grid.size(), M = eq.observed.size();
   const double dtheta = grid.cell();
   const int largest = std::min(o.emep_max_order > 0 ? o.emep_max_order : 8, static_cast<int>(M / 2));
-  BandEstimate best;
-  double best_aic = std::numeric_limits<double>::infinity();
-  int total_iterations = 0;
   if (largest < 1) throw InvalidArgument("EMEP needs at least 2 equations, got " + std::to_string(M));
-  // cos n theta, sin n theta for n <= largest, once (order N uses the first 2N rows), by angle addition.
-  std::vector<std::vector<double>> basis(static_cast<std::size_t>(2 * largest), std::vector<double>(points));
+  // cos n theta, sin n theta for n <= largest, once (order N uses the first 2N rows), by angle addition; with
+  // harmonic equations up to M/2 + largest, for the Jacobian's products (below).
+  const int harmonics_needed = eq.harmonics ? static_cast<int>(M / 2) + largest : largest;
+  std::vector<std::vector<double>> basis(static_cast<std::size_t>(2 * harmonics_needed), std::vector<double>(points));
   for (std::size_t q = 0; q < points; ++q) {
     double cn = grid.cos1[q], sn = grid.sin1[q];
-    for (int n = 1; n <= largest; ++n) {
+    for (int n = 1; n <= harmonics_needed; ++n) {
       basis[static_cast<std::size_t>(2 * (n - 1))][q] = cn;
       basis[static_cast<std::size_t>(2 * (n - 1) + 1)][q] = sn;
       const double next_cn = cn * grid.cos1[q] - sn * grid.sin1[q];
@@ -203,19 +222,23 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
     }
   }
   std::vector<double> dw(points);
-  Eigen::VectorXd lower_order;  // the fit of order N - 1, the start of order N's dual Newton
-  for (int N = 1; N <= largest; ++N) {
+  // With harmonic equations: the von Mises D ~ exp(kappa cos(theta - theta0)) whose first harmonic is c1,
+  // I1(kappa)/I0(kappa) = |c1|, inverted by Best & Fisher's (1981) approximation (Fisher 1993, eq. 4.41).
+  auto von_mises_start = [&]() {
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(2);
+    const double a = eq.observed[0], b = eq.observed[1], r1 = std::min(std::hypot(a, b), 0.999);
+    const double kappa = r1 < 0.53 ? 2.0 * r1 + r1 * r1 * r1 + 5.0 * std::pow(r1, 5) / 6.0
+                         : r1 < 0.85 ? -0.4 + 1.39 * r1 + 0.43 / (1.0 - r1)
+                                     : 1.0 / (r1 * r1 * r1 - 4.0 * r1 * r1 + 3.0 * r1);
+    if (r1 > 0.0) p << kappa * a / r1, kappa * b / r1;
+    return p;
+  };
+  // Order N: the square problem's dual Newton from newton_start (its first parameters, the rest 0), then unless
+  // newton_only Levenberg-Marquardt from 0 (order 1 of harmonic equations: from the von Mises start).
+  auto fit_order = [&](int N, const Eigen::VectorXd& newton_start, bool newton_only) {
     const int P = 2 * N;
     Eigen::VectorXd p = Eigen::VectorXd::Zero(P);
-    if (eq.harmonics && N == 1) {
-      // Start order 1 at the von Mises D ~ exp(kappa cos(theta - theta0)) whose first harmonic is c1:
-      // I1(kappa)/I0(kappa) = |c1|, inverted by Best & Fisher's (1981) approximation (Fisher 1993, eq. 4.41).
-      const double a = eq.observed[0], b = eq.observed[1], r1 = std::min(std::hypot(a, b), 0.999);
-      const double kappa = r1 < 0.53 ? 2.0 * r1 + r1 * r1 * r1 + 5.0 * std::pow(r1, 5) / 6.0
-                           : r1 < 0.85 ? -0.4 + 1.39 * r1 + 0.43 / (1.0 - r1)
-                                       : 1.0 / (r1 * r1 * r1 - 4.0 * r1 * r1 + 3.0 * r1);
-      if (r1 > 0.0) p << kappa * a / r1, kappa * b / r1;
-    }
+    if (eq.harmonics && N == 1) p = von_mises_start();
     // D = exp(p.g) / Z normalised, r = integral D w - y; returns |r|^2 and sets ln Z when asked.
     auto evaluate = [&](const Eigen::VectorXd& par, std::vector<double>& d, Eigen::VectorXd& r, double* log_z = nullptr) {
       d.assign(points, 0.0);
@@ -236,7 +259,34 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
     };
     // Jacobian: d/dp_k integral D w_m = integral D (g_k - <g_k>) w_m.
     // With D w_m once per equation: J_mk = integral D w_m g_k - <g_k> integral D w_m.
+    // With harmonic equations (w_m, g_k both cos n theta or sin n theta) the products are sums of harmonics,
+    // cos a cos b = (cos(a - b) + cos(a + b))/2 and alike: J from D's harmonics up to M/2 + N, 2 (M/2 + N) sums
+    // over the grid instead of P (M + 1).
+    auto jacobian_of_harmonics = [&](const std::vector<double>& d) {
+      const int top = static_cast<int>(M / 2) + N;
+      std::vector<double> C(static_cast<std::size_t>(top) + 1, 1.0), S(static_cast<std::size_t>(top) + 1, 0.0);
+      for (int j = 1; j <= top; ++j) {
+        C[static_cast<std::size_t>(j)] = dot(d.data(), basis[static_cast<std::size_t>(2 * (j - 1))].data(), points) * dtheta;
+        S[static_cast<std::size_t>(j)] = dot(d.data(), basis[static_cast<std::size_t>(2 * (j - 1) + 1)].data(), points) * dtheta;
+      }
+      auto c = [&](int j) { return C[static_cast<std::size_t>(std::abs(j))]; };
+      auto s = [&](int j) { return j < 0 ? -S[static_cast<std::size_t>(-j)] : S[static_cast<std::size_t>(j)]; };
+      auto mean = [&](int row) { return row % 2 == 0 ? c(row / 2 + 1) : s(row / 2 + 1); };
+      Eigen::MatrixXd J(static_cast<Eigen::Index>(M), P);
+      for (int m = 0; m < static_cast<int>(M); ++m)
+        for (int k = 0; k < P; ++k) {
+          const int a = m / 2 + 1, b = k / 2 + 1;
+          const bool sin_m = m % 2 == 1, sin_k = k % 2 == 1;
+          const double product = !sin_m && !sin_k ? 0.5 * (c(a - b) + c(a + b))
+                                 : sin_m && sin_k ? 0.5 * (c(a - b) - c(a + b))
+                                 : !sin_m        ? 0.5 * (s(a + b) - s(a - b))   // cos a sin b
+                                                 : 0.5 * (s(a + b) + s(a - b));  // sin a cos b
+          J(m, k) = product - mean(m) * mean(k);
+        }
+      return J;
+    };
     auto jacobian = [&](const std::vector<double>& d, const Eigen::VectorXd& r) {
+      if (eq.harmonics) return jacobian_of_harmonics(d);
       Eigen::VectorXd mean(P);
       for (int k = 0; k < P; ++k) mean[k] = dot(d.data(), basis[static_cast<std::size_t>(k)].data(), points) * dtheta;
       Eigen::MatrixXd J(static_cast<Eigen::Index>(M), P);
@@ -268,7 +318,8 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
         return log_z - par.dot(y);
       };
       Eigen::VectorXd q = Eigen::VectorXd::Zero(P);
-      q.head(lower_order.size()) = lower_order;
+      const Eigen::Index given = std::min<Eigen::Index>(newton_start.size(), P);
+      q.head(given) = newton_start.head(given);
       std::vector<double> dq;
       Eigen::VectorXd rq;
       double F = dual(q, dq, rq);
@@ -311,7 +362,7 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
       }
     }
     double lambda = 1e-3;
-    for (; !converged && it < o.max_iterations; ++it) {
+    for (; !converged && !newton_only && it < o.max_iterations; ++it) {
       const Eigen::MatrixXd J = jacobian(d, r);
       const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::VectorXd g = J.transpose() * r;
@@ -346,18 +397,50 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
         break;
       }
     }
-    total_iterations += it + 1;
-    lower_order = p;
+    OrderFit f;
+    f.p = std::move(p);
+    f.d = std::move(d);
+    f.r = std::move(r);
+    f.cost = cost;
+    f.converged = converged;
+    f.iterations = it + 1;
+    return f;
+  };
+
+  BandEstimate best;
+  int total_iterations = 0;
+  auto take = [&](OrderFit& f, int N) {
+    best.density = std::move(f.d);
+    best.diagnostics.converged = f.converged;
+    best.diagnostics.order = N;
+    best.diagnostics.residual = std::sqrt(f.cost / static_cast<double>(M));
+  };
+  // The square order first (a triplet's N = 2), from the von Mises start: when its dual Newton fits the
+  // equations exactly (|r|^2 < 1e-16), a lower order could only have a lower AIC by fitting them as exactly,
+  // and then it is the same D; so the lower orders are not fitted. Otherwise the orders are tried from 1 up.
+  const bool has_square_order = eq.harmonics && M % 2 == 0 && static_cast<int>(M / 2) <= largest;
+  if (has_square_order) {
+    OrderFit f = fit_order(static_cast<int>(M / 2), von_mises_start(), /*newton_only=*/true);
+    total_iterations += f.iterations;
+    if (f.converged) {
+      take(f, static_cast<int>(M / 2));
+      best.diagnostics.iterations = total_iterations;
+      return best;
+    }
+  }
+  double best_aic = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd lower_order;  // the fit of order N - 1, the start of order N's dual Newton
+  for (int N = 1; N <= largest; ++N) {
+    OrderFit f = fit_order(N, lower_order, /*newton_only=*/false);
+    total_iterations += f.iterations;
+    lower_order = f.p;
     // Akaike information criterion of Hashimoto's EMEP: M ln(residual variance) + 2 (2N + 1).
-    const double variance = std::max(cost / static_cast<double>(M), 1e-30);
-    const double aic = static_cast<double>(M) * std::log(variance) + 2.0 * (P + 1);
-    if (!converged && N > 1) break;  // a higher order whose fit does not converge is not eligible
+    const double variance = std::max(f.cost / static_cast<double>(M), 1e-30);
+    const double aic = static_cast<double>(M) * std::log(variance) + 2.0 * (2 * N + 1);
+    if (!f.converged && N > 1) break;  // a higher order whose fit does not converge is not eligible
     if (aic < best_aic) {
       best_aic = aic;
-      best.density = d;
-      best.diagnostics.converged = converged;
-      best.diagnostics.order = N;
-      best.diagnostics.residual = std::sqrt(cost / static_cast<double>(M));
+      take(f, N);
     } else if (N > 1) {
       break;  // AIC rose: Hashimoto stops at the first minimum
     }

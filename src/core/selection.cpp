@@ -11,26 +11,15 @@
 
 namespace nami {
 
+namespace selection {
+
 // A histogram between the minimum and the maximum finds the bin holding rank k (the bin index is monotone in
 // the value, so every lower bin holds only smaller values and every higher bin only larger ones), then only
-// that bin's few values are selected among. For 2,304 samples this is several times faster than
-// std::nth_element on the whole array, whose partitions mispredict every other branch. The passes are kept
-// free of branches on the data: one for the range and finiteness, one for the bins (stored, and counted in
-// four interleaved histograms, since neighbouring samples of a smooth record fall in the same bin and one
-// counter would make each increment wait for the previous one), one gathering the chosen bin's values.
-double kth_smallest(std::span<const double> values, std::size_t k) {
-  if (values.empty()) throw InvalidArgument("kth_smallest: values must not be empty");
+// that bin's few values are selected among. The bins are stored and counted in four interleaved histograms,
+// since neighbouring samples of a smooth record fall in the same bin and one counter would make each
+// increment wait for the previous one.
+double by_histogram(std::span<const double> values, std::size_t k, double lo, double hi) {
   const std::size_t n = values.size();
-  if (k >= n) check::fail("k", "-", "< the number of values " + std::to_string(n), static_cast<double>(k));
-  double lo = values[0], hi = values[0];
-  bool finite = true;
-  for (double x : values) {
-    lo = x < lo ? x : lo;
-    hi = x > hi ? x : hi;
-    finite &= std::abs(x) <= std::numeric_limits<double>::max();
-  }
-  if (!finite) check::all_finite(values, "values", "-");  // names the first non-finite value
-  if (!(hi > lo)) return lo;
   constexpr std::size_t bins = 1024;
   const double scale = static_cast<double>(bins) / (hi - lo);
   std::vector<std::uint16_t> bin_of(n);
@@ -50,6 +39,72 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
   const auto kth = members.begin() + static_cast<std::ptrdiff_t>(k - below);
   std::nth_element(members.begin(), kth, members.end());
   return *kth;
+}
+
+}  // namespace selection
+
+// Floyd & Rivest (1975): order statistics of a sample of 128 values bracket rank k; one pass, free of branches
+// on the data, counts the values below the bracket and gathers those inside it (a few per cent), among which
+// the k-th is selected. When the bracket misses rank k (a sample that misrepresents the data) the histogram
+// selection above decides. Either way the result is the exact k-th smallest. In bench_buoy's MLM analysis (12
+// medians of 2,304 values) this costs 0.83 of the histogram alone and 0.3 of std::nth_element on a copy, whose
+// partitions of a record's values mispredict (measured 2026-12-17).
+double kth_smallest(std::span<const double> values, std::size_t k) {
+  using namespace selection;
+  if (values.empty()) throw InvalidArgument("kth_smallest: values must not be empty");
+  const std::size_t n = values.size();
+  if (k >= n) check::fail("k", "-", "< the number of values " + std::to_string(n), static_cast<double>(k));
+  // The range in four lanes: a single running minimum waits on the previous comparison at every value.
+  std::array<double, 4> low, high;
+  low.fill(values[0]);
+  high.fill(values[0]);
+  bool finite = true;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const double x = values[i + lane];
+      low[lane] = x < low[lane] ? x : low[lane];
+      high[lane] = x > high[lane] ? x : high[lane];
+      finite &= std::abs(x) <= std::numeric_limits<double>::max();
+    }
+  for (; i < n; ++i) {
+    low[0] = values[i] < low[0] ? values[i] : low[0];
+    high[0] = values[i] > high[0] ? values[i] : high[0];
+    finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
+  }
+  const double lo = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+  const double hi = std::max(std::max(high[0], high[1]), std::max(high[2], high[3]));
+  if (!finite) check::all_finite(values, "values", "-");  // names the first non-finite value
+  if (!(hi > lo)) return lo;
+  constexpr std::size_t sample_size = 128, margin = 8;
+  if (n >= 8 * sample_size) {
+    std::array<double, sample_size> sample;
+    for (std::size_t j = 0; j < sample_size; ++j) sample[j] = values[(2 * j + 1) * n / (2 * sample_size)];
+    const std::size_t rank = k * sample_size / n;
+    const double inf = std::numeric_limits<double>::infinity();
+    double lower = -inf, upper = inf;
+    if (rank >= margin) {
+      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank - margin), sample.end());
+      lower = sample[rank - margin];
+    }
+    if (rank + margin < sample_size) {
+      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank + margin), sample.end());
+      upper = sample[rank + margin];
+    }
+    std::vector<double> inside(n);
+    std::size_t below = 0, count = 0;
+    for (double x : values) {
+      inside[count] = x;
+      count += static_cast<std::size_t>(x >= lower) & static_cast<std::size_t>(x <= upper);
+      below += static_cast<std::size_t>(x < lower);
+    }
+    if (k >= below && k < below + count) {
+      const auto kth = inside.begin() + static_cast<std::ptrdiff_t>(k - below);
+      std::nth_element(inside.begin(), kth, inside.begin() + static_cast<std::ptrdiff_t>(count));
+      return *kth;
+    }
+  }
+  return by_histogram(values, k, lo, hi);
 }
 
 double upper_median(std::span<const double> values) {

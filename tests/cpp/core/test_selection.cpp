@@ -1,5 +1,5 @@
-// kth_smallest / upper_median against a full sort (the definition), on values chosen to stress the
-// histogram's bins: random, many ties, one huge outlier (all others in one bin), constant, two values.
+// kth_smallest / upper_median against a full sort (the definition): random, many ties, one huge outlier,
+// constant, two values, one value, and a record with a regular comb of outliers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,6 +29,10 @@ std::vector<std::vector<double>> cases() {
   out.push_back(random);
   out.push_back(ties);
   out.push_back(outlier);
+  std::vector<double> misleading(3000);
+  for (double& v : misleading) v = normal(rng);
+  for (std::size_t j = 0; j < 128; ++j) misleading[(2 * j + 1) * misleading.size() / 256] = 1e6 + static_cast<double>(j);
+  out.push_back(misleading);
   out.push_back(std::vector<double>(100, 3.5));
   out.push_back({2.0, -1.0});
   out.push_back({5.0});
@@ -42,6 +46,14 @@ TEST(Selection, KthSmallestEqualsTheSortedValue) {
   for (const auto& v : cases())
     for (std::size_t k : {std::size_t{0}, v.size() / 4, v.size() / 2, v.size() - 1})
       EXPECT_EQ(nami::kth_smallest(v, k), sorted_kth(v, k)) << "n = " << v.size() << ", k = " << k;
+}
+
+TEST(Selection, EveryRankOfALongRecord) {
+  using namespace test_selection;
+  for (std::size_t c : {0, 1, 3}) {
+    const auto v = cases()[c];
+    for (std::size_t k = 0; k < v.size(); k += 7) ASSERT_EQ(nami::kth_smallest(v, k), sorted_kth(v, k)) << "case " << c << ", k = " << k;
+  }
 }
 
 TEST(Selection, UpperMedian) {
