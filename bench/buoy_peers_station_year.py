@@ -7,7 +7,8 @@
 The folder is the one bench/buoy_station_year.py writes (twelve monthly CDIP-layout files, 17,532 records).
 1. Per record, on `--records` records spread over the year (the same records for both tools, one process,
    interleaved so that the machine's load falls on both alike): `nami.buoy.analyze` (the Python call: quality
-   control, Welch cross-spectra with 256-sample segments without overlap as diwasp's, 180 directions) and diwasp's `dirspec` (nfft 256,
+   control, Welch cross-spectra with 256-sample segments without overlap as diwasp's, 180 directions; and again with
+   quality_control=False, the same work as diwasp's, which has no quality control) and diwasp's `dirspec` (nfft 256,
    dres 180, no smoothing) with each estimator both have: EMLM / MLM, IMLM, EMEP. diwasp has no MEM (Lygre &
    Krogstad), so MEM has no ratio. Median time per record, the ratio, and Hs / mean direction against the
    generator's truth.
@@ -73,11 +74,15 @@ def per_record(folder, count):
     chosen = records(folder, count)
     rows = []
     for name, dmethod in METHODS:
-        tn, td, hs_n, hs_d, dir_n, dir_d = [], [], [], [], [], []
+        tn, tq, td, hs_n, hs_d, dir_n, dir_d = [], [], [], [], [], [], []
         for g, rec in chosen:
             t, a = timed(lambda: buoy.analyze(rec, method=name, depth=year.DEPTH, overlap=0, freq_min_hz=0.03, freq_max_hz=0.5,
                                               allow_no_convergence=True))
             tn.append(t)
+            # The same work as diwasp's (which has no quality control): cross-spectra and the estimator only.
+            t_bare, _ = timed(lambda: buoy.analyze(rec, method=name, depth=year.DEPTH, overlap=0, freq_min_hz=0.03,
+                                                   freq_max_hz=0.5, allow_no_convergence=True, quality_control=False))
+            tq.append(t_bare)
             hs_n.append(a["hm0"] / hs_true[g] - 1)
             dir_n.append(angle_diff(mean_direction_from(a["freq"], a["dir"], np.nan_to_num(a["efth"])), dp_true[g]))
             if dmethod is None:
@@ -89,16 +94,18 @@ def per_record(folder, count):
             naut = (90.0 - np.asarray(sm.dirs)) % 360.0  # diwasp: coming from, counter-clockwise from east
             dir_d.append(angle_diff(mean_direction_from(np.asarray(sm.freqs), naut, S), dp_true[g]))
         med = statistics.median
-        row = [name, f"{1e3 * med(tn):.2f}", f"{med(np.abs(hs_n)):.3f}", f"{med(dir_n):.1f}"]
+        row = [name, f"{1e3 * med(tn):.2f}", f"{1e3 * med(tq):.2f}", f"{med(np.abs(hs_n)):.3f}", f"{med(dir_n):.1f}"]
         if td:
-            row += [f"{1e3 * med(td):.1f}", f"{med(np.abs(hs_d)):.3f}", f"{med(dir_d):.1f}", f"{med(td) / med(tn):.0f}"]
+            row += [f"{1e3 * med(td):.1f}", f"{med(np.abs(hs_d)):.3f}", f"{med(dir_d):.1f}", f"{med(td) / med(tn):.0f}",
+                    f"{med(td) / med(tq):.0f}"]
         else:
-            row += ["(no MEM in diwasp)", "-", "-", "-"]
+            row += ["(no MEM in diwasp)", "-", "-", "-", "-"]
         rows.append(row)
     print(f"Per record, median over {count} records of the synthetic year (truth: the generator's Hs and Dp):\n")
-    print("| estimator | nami [ms] | nami median abs(Hs/true - 1) | nami mean dir error [deg] | diwasp [ms] | "
-          "diwasp median abs(Hs/true - 1) | diwasp mean dir error [deg] | diwasp / nami |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| estimator | nami [ms] | nami without QC [ms] | nami median abs(Hs/true - 1) | nami mean dir error [deg] | "
+          "diwasp [ms] | diwasp median abs(Hs/true - 1) | diwasp mean dir error [deg] | diwasp / nami | "
+          "diwasp / nami without QC |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print("| " + " | ".join(r) + " |")
 

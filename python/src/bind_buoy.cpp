@@ -254,8 +254,9 @@ void bind_buoy(nb::module_& m) {
          std::size_t segment_length, std::size_t overlap, const std::string& window, std::size_t lags,
          const std::string& normalisation, double direction_step_deg, double freq_min_hz, double freq_max_hz,
          double high_pass_hz, bool allow_no_convergence, double gain_a, double offset_a, double gain_b, double offset_b,
-         double declination_deg, int emep_max_order) {
+         double declination_deg, int emep_max_order, bool quality_control) {
         AnalysisOptions o;
+        o.run_quality_control = quality_control;
         o.environment = {g, rho, depth};
         o.method = method_from_string(method);
         o.spectral = spectral_method_from_string(spectral);
@@ -280,13 +281,16 @@ void bind_buoy(nb::module_& m) {
       "normalisation"_a = "measured", "direction_step_deg"_a = 2.0, "freq_min_hz"_a = 0.0, "freq_max_hz"_a = 0.0,
       "high_pass_hz"_a = 0.03, "allow_no_convergence"_a = false, "gimbal_gain_a"_a = 1.0, "gimbal_offset_a"_a = 0.0,
       "gimbal_gain_b"_a = 1.0, "gimbal_offset_b"_a = 0.0, "declination_deg"_a = 0.0, "emep_max_order"_a = 0,
+      "quality_control"_a = true,
       "Directional analysis of a record dict {time_step [s], channels [kind or (kind, x [m], y [m], z [m], hang_depth [m])],\n"
       "samples [channel, sample], optional auxiliary {gimbal_a, gimbal_b [V], heading_deg [deg]}}: quality control, cross-spectra, a1..b2 and D(f, dir) by method\n"
       "(mem | mlm | imlm | emep | lh-weighted | fourier | cloverleaf). depth [m], g [m/s^2], rho [kg/m^3].\n"
       "Returns a dict: freq [Hz], dir [deg, coming from, clockwise from north], energy [m^2/Hz], efth [m^2/Hz/deg],\n"
       "distribution [1/deg], a1, b1, a2, b2, valid, converged, hm0 [m], tp [s], dp [deg], quality.\n"
       "Gimbal series become slopes with angle = gimbal_gain (v - gimbal_offset) [rad] rotated by the heading + declination_deg.\n"
-      "emep_max_order [-]: EMEP's largest number of harmonics N (0: as many as the equations allow, at most 8).");
+      "emep_max_order [-]: EMEP's largest number of harmonics N (0: as many as the equations allow, at most 8).\n"
+      "quality_control: run the record's quality-control tests first (default); False analyses the record as given\n"
+      "(every sample must then be finite), for records already checked, e.g. by nami.buoy.qartod_time_series.");
   m.def(
       "quality_control",
       [](const nb::dict& record) {

@@ -34,15 +34,24 @@ double lag_window(Window window, double ratio) {
 // Removes the least-squares line a + b n from x.
 void remove_trend(std::vector<double>& x) {
   const double n = static_cast<double>(x.size());
-  double sx = 0.0, sxy = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sx += x[i];
-    sxy += x[i] * static_cast<double>(i);
+  // Sums in four lanes (one accumulator would wait on every add).
+  double lane_x[4] = {0.0, 0.0, 0.0, 0.0}, lane_xy[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 4 <= x.size(); i += 4)
+    for (std::size_t l = 0; l < 4; ++l) {
+      lane_x[l] += x[i + l];
+      lane_xy[l] += x[i + l] * static_cast<double>(i + l);
+    }
+  for (; i < x.size(); ++i) {
+    lane_x[0] += x[i];
+    lane_xy[0] += x[i] * static_cast<double>(i);
   }
+  const double sx = (lane_x[0] + lane_x[1]) + (lane_x[2] + lane_x[3]);
+  const double sxy = (lane_xy[0] + lane_xy[1]) + (lane_xy[2] + lane_xy[3]);
   const double mean_i = (n - 1.0) / 2.0, mean_x = sx / n;
   const double sii = n * (n * n - 1.0) / 12.0;
   const double slope = (sxy - n * mean_i * mean_x) / sii;
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] -= mean_x + slope * (static_cast<double>(i) - mean_i);
+  for (std::size_t j = 0; j < x.size(); ++j) x[j] -= mean_x + slope * (static_cast<double>(j) - mean_i);
 }
 
 void validate_channels(std::span<const std::vector<double>> channels, double time_step, std::size_t minimum) {

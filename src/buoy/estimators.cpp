@@ -17,12 +17,19 @@ namespace {
 
 using complex = std::complex<double>;
 
-// Scales D so that sum D dtheta = 1; returns the sum before scaling.
+// Scales D so that sum D dtheta = 1; returns the sum before scaling. Four partial sums and one reciprocal:
+// a single accumulator waits on every add, and a division per direction costs ten multiplications.
 double normalise(std::vector<double>& d, double dtheta) {
-  double sum = 0.0;
-  for (double v : d) sum += v * dtheta;
-  if (sum > 0.0)
-    for (double& v : d) v /= sum;
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t q = 0;
+  for (; q + 4 <= d.size(); q += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) s[lane] += d[q + lane];
+  for (; q < d.size(); ++q) s[0] += d[q];
+  const double sum = ((s[0] + s[1]) + (s[2] + s[3])) * dtheta;
+  if (sum > 0.0) {
+    const double inverse = 1.0 / sum;
+    for (double& v : d) v *= inverse;
+  }
   return sum;
 }
 
@@ -118,7 +125,10 @@ std::vector<double> capon(const BandArray& b, const Matrix& G, const DirectionGr
       }
     }
   }
-  for (double& v : quad) v = v > 0.0 ? 1.0 / v : 0.0;
+  for (double& v : quad) {  // 1 / v where v > 0, else 0; selects, not branches, so that the loop vectorises
+    const bool positive = v > 0.0;
+    v = (positive ? 1.0 : 0.0) / (positive ? v : 1.0);
+  }
   return quad;
 }
 

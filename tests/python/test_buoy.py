@@ -89,6 +89,27 @@ def test_emep_max_order_limits_the_fit():
         buoy.analyze(record, emep_max_order=-1, **kw)
 
 
+def test_analysis_without_quality_control():
+    env = core.Environment(9.80665, 1025.0, 50.0)
+    dirs = np.linspace(-np.pi, np.pi, 60, endpoint=False)
+    r = simulate.simulate(spectra.JonswapSpectrum(2.0, 9.0), 1200.0, 0.5, ["elevation", "displacement_x", "displacement_y"],
+                          mean_direction=0.3, spreading=spectra.Cos2sSpreading(15.0), directions=dirs, seed=6,
+                          method="random-amplitude", environment=env, omega_max=2.5)
+    record = {"time_step": 0.5, "channels": ["elevation", "displacement_x", "displacement_y"], "samples": r["channels"]}
+    kw = dict(method="mlm", depth=50.0, freq_min_hz=0.04, freq_max_hz=0.38)
+    checked, unchecked = buoy.analyze(record, **kw), buoy.analyze(record, quality_control=False, **kw)
+    # A clean record passes QC unchanged (nothing to repair): the analysis is the same; without QC no tests are reported.
+    assert checked["quality"]["passed"] and len(checked["quality"]["tests"]) == 18
+    assert unchecked["quality"]["tests"] == []
+    np.testing.assert_array_equal(unchecked["efth"], checked["efth"])
+    bad = dict(record, samples=np.array(r["channels"]))
+    bad["samples"][1, 77] = np.nan
+    repaired = buoy.analyze(bad, **kw)  # QC interpolates a single missing sample
+    assert repaired["analysed"] and [t["count"] for t in repaired["quality"]["tests"] if t["test"] == "missing"] == [0, 1, 0]
+    with pytest.raises(nami.InvalidArgument, match="record samples"):
+        buoy.analyze(bad, quality_control=False, **kw)
+
+
 def test_bad_input_raises_invalid_argument():
     record = {"time_step": 0.5, "channels": ["elevation"], "samples": np.zeros((1, 1000))}
     with pytest.raises(nami.InvalidArgument, match="method"):
