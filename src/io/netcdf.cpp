@@ -178,7 +178,7 @@ std::vector<std::pair<std::string, std::size_t>> NetcdfFile::shape(const std::st
   return out;
 }
 
-std::vector<double> NetcdfFile::read(const std::string& path) const {
+std::size_t NetcdfFile::value_count(const std::string& path) const {
   const Location at = require(path);
   std::size_t n = 1;
   for (const auto& [name, length] : shape(path)) {
@@ -200,8 +200,20 @@ std::vector<double> NetcdfFile::read(const std::string& path) const {
       nc_inq_type(at.group, type, nullptr, &type_size) == NC_NOERR && type_size > 0 && n > file_size / type_size)
     throw IoError("NetCDF variable '" + path + "' in " + path_.string() + " declares " + std::to_string(n) +
                   " values, more than the file of " + std::to_string(file_size) + " bytes holds (a corrupt file)");
-  std::vector<double> values(n);
-  if (n > 0) check_nc(nc_get_var_double(at.group, at.variable, values.data()), "reading " + path, path_);
+  return n;
+}
+
+std::vector<double> NetcdfFile::read(const std::string& path) const {
+  std::vector<double> values(value_count(path));
+  const Location at = require(path);
+  if (!values.empty()) check_nc(nc_get_var_double(at.group, at.variable, values.data()), "reading " + path, path_);
+  return values;
+}
+
+std::vector<float> NetcdfFile::read_float(const std::string& path) const {
+  std::vector<float> values(value_count(path));
+  const Location at = require(path);
+  if (!values.empty()) check_nc(nc_get_var_float(at.group, at.variable, values.data()), "reading " + path, path_);
   return values;
 }
 

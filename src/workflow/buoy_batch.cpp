@@ -425,7 +425,8 @@ std::vector<ClimateRecord> read_climate(const std::filesystem::path& path) {
   const std::size_t nt = time.size(), nf = freq.size(), nd = dir.size();
   if (ids.size() != nt || status.size() != nt || reason.size() != nt)
     throw IoError(path.string() + ": record_id, status and reason must have one entry per time");
-  const auto efth = nc.read("efth"), energy = nc.read("energy"), a1 = nc.read("a1"), b1 = nc.read("b1"), a2 = nc.read("a2"),
+  const auto efth = nc.read_float("efth");  // float32 in the file: no double copy of a year's spectra (2.4 GB)
+  const auto energy = nc.read("energy"), a1 = nc.read("a1"), b1 = nc.read("b1"), a2 = nc.read("a2"),
              b2 = nc.read("b2");
   std::map<std::string, std::vector<double>> v;
   for (const char* name : {"hm0", "tp", "tm01", "tm02", "dp", "dpm", "dspr"}) v[name] = nc.read(name);

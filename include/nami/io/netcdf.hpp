@@ -66,6 +66,8 @@ class NetcdfFile {
   [[nodiscard]] std::vector<std::pair<std::string, std::size_t>> shape(const std::string& path) const;
   /// All values converted to double (netCDF-C converts any numeric type), row-major.
   [[nodiscard]] std::vector<double> read(const std::string& path) const;
+  /// The same in single precision (a float variable read without a double copy: a station-year's efth).
+  [[nodiscard]] std::vector<float> read_float(const std::string& path) const;
   /// A 1-D string or char variable.
   [[nodiscard]] std::vector<std::string> read_strings(const std::string& path) const;
   /// A text or numeric attribute of a variable (numeric ones formatted), or of the file when
@@ -76,6 +78,7 @@ class NetcdfFile {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
+  [[nodiscard]] std::size_t value_count(const std::string& path) const;
   struct Location {
     int group = 0;
     int variable = 0;
