@@ -15,15 +15,22 @@ The folder is the one bench/buoy_station_year.py writes (twelve monthly CDIP-lay
 2. With --climate (the output of `nami buoy batch` on the year): wavespectra's `spec.hs()`, `spec.tp()`,
    `spec.dpm()`, `spec.dspr()` on the climate's efth, timed, against the batch's own hm0, tp, dpm, dspr.
 """
-import argparse
-import statistics
-import sys
-import time
-from pathlib import Path
+import os
 
-import numpy as np
+# One core for each tool, as nami's per-record analysis uses: numpy's OpenBLAS threads otherwise spin between
+# diwasp's calls and take the second core from whichever tool runs next (8 % of a nami-only loop's samples).
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
 
-from nami import buoy
+import argparse  # noqa: E402
+import statistics  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from nami import buoy  # noqa: E402
 from diwasp import EstimationMethod, EstimationParameters, InstrumentData, SensorType, dirspec
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

@@ -113,47 +113,44 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     add(name, "gaps", longest <= o.max_gap, longest,
         "longest gap " + num(longest) + " samples (limit " + num(o.max_gap) + "; shorter gaps are interpolated)");
     if (missing == n) continue;
-    // Spikes: robust outliers from the median.
+    // Spikes: robust outliers from the median; then, in the same pass over the despiked samples, flat lines
+    // (identical consecutive finite samples), the range and the first differences.
     std::vector<double> finite;
     finite.reserve(n - missing);
     for (double v : x)
       if (std::isfinite(v)) finite.push_back(v);
-    const double centre = upper_median(finite), sigma = robust_sigma(x, centre);
-    std::size_t spikes = 0;
-    if (sigma > 0.0)
-      for (double& v : x)
-        if (std::isfinite(v) && std::abs(v - centre) > o.spike_threshold * sigma) {
-          v = std::nan("");
-          ++spikes;
-        }
+    const double centre = upper_median(finite), sigma = robust_sigma(finite, centre);
+    const auto [lo, hi] = o.use_default_ranges ? default_range(record.channels[c].kind)
+                                                : std::pair{-std::numeric_limits<double>::infinity(),
+                                                            std::numeric_limits<double>::infinity()};
+    const double spike_limit = sigma > 0.0 ? o.spike_threshold * sigma : std::numeric_limits<double>::infinity();
+    std::size_t spikes = 0, out_of_range = 0, flat = 1, longest_flat = 1;
+    std::vector<double> differences;
+    differences.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double& v = x[i];
+      if (std::isfinite(v) && std::abs(v - centre) > spike_limit) {
+        v = std::nan("");
+        ++spikes;
+      }
+      if (i == 0) continue;
+      flat = (std::isfinite(v) && v == x[i - 1]) ? flat + 1 : 1;
+      longest_flat = std::max(longest_flat, flat);
+      if (std::isfinite(v) && std::isfinite(x[i - 1])) differences.push_back(v - x[i - 1]);
+    }
+    for (double v : x)
+      if (std::isfinite(v) && (v < lo || v > hi)) ++out_of_range;
     const double spike_fraction = static_cast<double>(spikes) / static_cast<double>(n);
     add(name, "spikes", spike_fraction <= o.max_spike_fraction, spikes,
         num(spikes) + " samples beyond " + num(o.spike_threshold) + " robust sigmas (" + pct(spike_fraction) + ", limit " +
             pct(o.max_spike_fraction) + "; replaced by interpolation)");
-    // Flat lines: identical consecutive finite samples.
-    std::size_t flat = 1, longest_flat = 1;
-    for (std::size_t i = 1; i < n; ++i) {
-      flat = (std::isfinite(x[i]) && x[i] == x[i - 1]) ? flat + 1 : 1;
-      longest_flat = std::max(longest_flat, flat);
-    }
     const double flat_seconds = static_cast<double>(longest_flat - 1) * record.time_step;
     add(name, "flat", flat_seconds <= o.flat_duration && sigma > 0.0, longest_flat,
         sigma > 0.0 ? "longest run of identical samples " + num(flat_seconds) + " s (limit " + num(o.flat_duration) + " s)"
                     : std::string("the channel is constant"));
-    // Range.
-    const auto [lo, hi] = o.use_default_ranges ? default_range(record.channels[c].kind)
-                                                : std::pair{-std::numeric_limits<double>::infinity(),
-                                                            std::numeric_limits<double>::infinity()};
-    std::size_t out_of_range = 0;
-    for (double v : x)
-      if (std::isfinite(v) && (v < lo || v > hi)) ++out_of_range;
     add(name, "range", out_of_range == 0, out_of_range,
         num(out_of_range) + " samples outside [" + num(lo) + ", " + num(hi) + "] " + std::string(unit_of(record.channels[c].kind)));
     // Rate of change: robust outliers of the first differences.
-    std::vector<double> differences;
-    differences.reserve(n);
-    for (std::size_t i = 1; i < n; ++i)
-      if (std::isfinite(x[i]) && std::isfinite(x[i - 1])) differences.push_back(x[i] - x[i - 1]);
     const double dsigma = robust_sigma(differences, upper_median(differences));
     std::size_t jumps = 0;
     if (dsigma > 0.0)

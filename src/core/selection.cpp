@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "nami/core/check.hpp"
@@ -54,32 +55,16 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
   if (values.empty()) throw InvalidArgument("kth_smallest: values must not be empty");
   const std::size_t n = values.size();
   if (k >= n) check::fail("k", "-", "< the number of values " + std::to_string(n), static_cast<double>(k));
-  // The range in four lanes: a single running minimum waits on the previous comparison at every value.
-  std::array<double, 4> low, high;
-  low.fill(values[0]);
-  high.fill(values[0]);
-  bool finite = true;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane) {
-      const double x = values[i + lane];
-      low[lane] = x < low[lane] ? x : low[lane];
-      high[lane] = x > high[lane] ? x : high[lane];
-      finite &= std::abs(x) <= std::numeric_limits<double>::max();
-    }
-  for (; i < n; ++i) {
-    low[0] = values[i] < low[0] ? values[i] : low[0];
-    high[0] = values[i] > high[0] ? values[i] : high[0];
-    finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
-  }
-  const double lo = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
-  const double hi = std::max(std::max(high[0], high[1]), std::max(high[2], high[3]));
-  if (!finite) check::all_finite(values, "values", "-");  // names the first non-finite value
-  if (!(hi > lo)) return lo;
+  auto is_finite = [](double x) { return std::abs(x) <= std::numeric_limits<double>::max(); };
   constexpr std::size_t sample_size = 128, margin = 8;
   if (n >= 8 * sample_size) {
     std::array<double, sample_size> sample;
-    for (std::size_t j = 0; j < sample_size; ++j) sample[j] = values[(2 * j + 1) * n / (2 * sample_size)];
+    bool finite = true;
+    for (std::size_t j = 0; j < sample_size; ++j) {
+      sample[j] = values[(2 * j + 1) * n / (2 * sample_size)];
+      finite &= is_finite(sample[j]);
+    }
+    if (!finite) check::all_finite(values, "values", "-");  // before any comparison sorts a NaN
     const std::size_t rank = k * sample_size / n;
     const double inf = std::numeric_limits<double>::infinity();
     double lower = -inf, upper = inf;
@@ -91,19 +76,43 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
       std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank + margin), sample.end());
       upper = sample[rank + margin];
     }
-    std::vector<double> inside(n);
+    const std::unique_ptr<double[]> inside(new double[n]);  // uninitialised: only the gathered values are read
     std::size_t below = 0, count = 0;
-    for (double x : values) {
+    for (double x : values) {  // the finiteness check rides along: no pass of its own
       inside[count] = x;
       count += static_cast<std::size_t>(x >= lower) & static_cast<std::size_t>(x <= upper);
       below += static_cast<std::size_t>(x < lower);
+      finite &= is_finite(x);
     }
+    if (!finite) check::all_finite(values, "values", "-");  // names the first non-finite value
     if (k >= below && k < below + count) {
-      const auto kth = inside.begin() + static_cast<std::ptrdiff_t>(k - below);
-      std::nth_element(inside.begin(), kth, inside.begin() + static_cast<std::ptrdiff_t>(count));
+      double* const kth = inside.get() + (k - below);
+      std::nth_element(inside.get(), kth, inside.get() + count);
       return *kth;
     }
   }
+  // The range in four lanes (a single running minimum waits on the previous comparison at every value).
+  std::array<double, 4> low, high;
+  low.fill(values[0]);
+  high.fill(values[0]);
+  bool finite = true;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const double x = values[i + lane];
+      low[lane] = x < low[lane] ? x : low[lane];
+      high[lane] = x > high[lane] ? x : high[lane];
+      finite &= is_finite(x);
+    }
+  for (; i < n; ++i) {
+    low[0] = values[i] < low[0] ? values[i] : low[0];
+    high[0] = values[i] > high[0] ? values[i] : high[0];
+    finite &= is_finite(values[i]);
+  }
+  if (!finite) check::all_finite(values, "values", "-");
+  const double lo = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+  const double hi = std::max(std::max(high[0], high[1]), std::max(high[2], high[3]));
+  if (!(hi > lo)) return lo;
   return by_histogram(values, k, lo, hi);
 }
 

@@ -67,4 +67,10 @@ TEST(Selection, RejectsBadInput) {
   EXPECT_THROW(nami::kth_smallest(std::vector<double>{}, 0), nami::InvalidArgument);
   EXPECT_THROW(nami::kth_smallest(std::vector<double>{1.0, 2.0}, 2), nami::InvalidArgument);
   EXPECT_THROW(nami::kth_smallest(std::vector<double>{1.0, std::nan("")}, 0), nami::InvalidArgument);
+  std::vector<double> long_record(2304, 1.0);
+  for (std::size_t at : {std::size_t{9}, std::size_t{10}, std::size_t{2303}}) {  // a sampled position (9) and others
+    auto v = long_record;
+    v[at] = at == 10 ? HUGE_VAL : std::nan("");
+    EXPECT_THROW(nami::kth_smallest(v, 1152), nami::InvalidArgument) << at;
+  }
 }
