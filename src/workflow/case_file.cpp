@@ -630,14 +630,24 @@ void read_hydrodynamics(Section& s, CaseHydrodynamics& h, const std::filesystem:
   h.deep_water = s.boolean("deep_water").value_or(h.deep_water);
   h.strip_beside = s.boolean("strip_beside").value_or(h.strip_beside);
   const auto file = s.string("file");
+  const auto ulen = s.quantity("wamit_ulen", length, false, Domain::positive);
+  const auto reference = s.quantity_array("reference_point", length);
   s.finish();
   // Cases written before the providers: method named the strip's matching.
   if (h.method == "galerkin" || h.method == "classical") {
     h.matching = h.method;
     h.method = "strip";
   }
-  if (h.method != "bem" && h.method != "strip" && h.method != "import")
-    s.fail("method", s.key_path("method") + " [-] must be bem, strip or import (or galerkin or classical: the strip), got " + h.method);
+  if (h.method != "bem" && h.method != "strip" && h.method != "import" && h.method != "wamit")
+    s.fail("method", s.key_path("method") + " [-] must be bem, strip, import or wamit (or galerkin or classical: the strip), got " +
+                         h.method);
+  if (ulen) h.wamit_ulen = *ulen;
+  if (reference) {
+    if (reference->size() != 3)
+      s.fail("reference_point_m", s.key_path("reference_point_m") + " [m] must be 3 numbers x, y, z (mesh frame), got " +
+                                      std::to_string(reference->size()));
+    h.reference_point = *reference;
+  }
   checked(s, "matching", [&] {
     try {
       return hydro::matching_method_from_string(h.matching);
@@ -651,15 +661,21 @@ void read_hydrodynamics(Section& s, CaseHydrodynamics& h, const std::filesystem:
   checked(s, "tolerance", [&] { return check::in_range(h.tolerance, 1e-12, 0.1, s.key_path("tolerance"), "-"); });
   if (panel) h.panel_size = *panel;
   if (file) {
-    if (file->empty()) s.fail("file", s.key_path("file") + " must name a capytaine NetCDF file, got an empty string");
+    const bool wamit = h.method == "wamit";
+    if (file->empty())
+      s.fail("file", s.key_path("file") + (wamit ? " must name the WAMIT files' prefix" : " must name a capytaine NetCDF file") +
+                         ", got an empty string");
     std::filesystem::path p(*file);
     if (p.is_relative()) p = base / p;
-    if (!std::filesystem::is_regular_file(p))
-      s.fail("file", s.key_path("file") + ": file " + p.string() + " does not exist");
+    const std::filesystem::path required = wamit ? std::filesystem::path(p.string() + ".1") : p;
+    if (!std::filesystem::is_regular_file(required))
+      s.fail("file", s.key_path("file") + ": file " + required.string() + " does not exist");
     h.file = p;
   }
   if (h.method == "import" && h.file.empty())
     s.fail("method", s.key_path("method") + " = \"import\" needs " + s.key_path("file") + " (a capytaine NetCDF file)");
+  if (h.method == "wamit" && h.file.empty())
+    s.fail("method", s.key_path("method") + " = \"wamit\" needs " + s.key_path("file") + " (the prefix of the WAMIT files)");
 }
 
 void read_outputs(Section& s, CaseOutputs& out) {

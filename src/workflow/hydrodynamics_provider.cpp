@@ -10,6 +10,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/io/bem_results.hpp"
+#include "nami/io/wamit.hpp"
 #include "nami/workflow/case_file.hpp"
 
 namespace nami::workflow {
@@ -131,6 +132,54 @@ class ImportProvider : public HydrodynamicsProvider {
   }
 };
 
+// WAMIT output files (io::read_wamit): PREFIX.1 and .3 (or .2) dimensionalised with ULEN and the case's rho and g,
+// about the reference point the case names (WAMIT's files do not record it: nami hydro bem writes them about
+// --rotation-centre). The restoring comes from the case's mesh, as for import.
+class WamitProvider : public HydrodynamicsProvider {
+ public:
+  [[nodiscard]] std::string name() const override { return "wamit"; }
+  [[nodiscard]] std::string skip_reason(const Case&) const override { return {}; }
+  void validate(const Case& c) const override {
+    (void)read(c);
+    (void)case_rigid_body(c);
+  }
+  [[nodiscard]] HydrodynamicTables tables(const Case& c) const override {
+    bem::BemResults results = read(c);
+    const auto& p = c.hydrodynamics.reference_point;
+    return tables_from_coefficients(c, std::move(results), case_mesh(c), "wamit",
+                                    "coefficients read from the WAMIT files " + c.hydrodynamics.file.string() + ".1/.3 (ULEN " +
+                                        check::format_number(c.hydrodynamics.wamit_ulen) + " m, about (" + check::format_number(p[0]) +
+                                        ", " + check::format_number(p[1]) + ", " + check::format_number(p[2]) +
+                                        ") m); restoring from the case's mesh; no mean drift (the files hold no Kochin functions)");
+  }
+
+ private:
+  static bem::BemResults read(const Case& c) {
+    bem::BemResults r;
+    try {
+      r = io::read_wamit(c.hydrodynamics.file.string(), c.hydrodynamics.wamit_ulen, c.environment).results;
+    } catch (const Error& e) {
+      throw InvalidArgument("hydrodynamics.file: " + std::string(e.what()));
+    }
+    for (auto& f : r.frequencies) {
+      if (f.excitation.size() == 0) f.excitation = f.excitation_haskind;  // .2 when there is no .3
+      if (f.excitation.size() == 0 && std::isfinite(f.omega) && f.omega > 0.0)
+        throw InvalidArgument("hydrodynamics.file: " + c.hydrodynamics.file.string() + " has no exciting forces at omega " +
+                              check::format_number(f.omega) + " rad/s (neither a .3 nor a .2 file holds them)");
+      // The motions and drift come from the case's own mass properties, not the files' (.4, .8, .9).
+      f.raos.resize(0, 0);
+      f.drift_force.resize(0, 0);
+      f.drift_force_fixed.resize(0, 0);
+      f.drift_force_near_field.resize(0, 0);
+      f.drift_force_near_field_fixed.resize(0, 0);
+    }
+    r.environment = c.environment;
+    const auto& p = c.hydrodynamics.reference_point;
+    r.options.rotation_centre = {p[0], p[1], p[2]};
+    return r;
+  }
+};
+
 // Linear interpolation of y(x) on increasing x, clamped at the ends.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (at <= x.front()) return y.front();
@@ -147,13 +196,14 @@ double wave_direction(double relative_heading) { return pi - relative_heading; }
 HydrodynamicsProviderPtr strip_provider() { return std::make_unique<hydrodynamics_provider::StripProvider>(); }
 HydrodynamicsProviderPtr bem_provider() { return std::make_unique<hydrodynamics_provider::BemProvider>(); }
 HydrodynamicsProviderPtr import_provider() { return std::make_unique<hydrodynamics_provider::ImportProvider>(); }
+HydrodynamicsProviderPtr wamit_provider() { return std::make_unique<hydrodynamics_provider::WamitProvider>(); }
 
 HydrodynamicsProviderPtr make_hydrodynamics_provider(std::string_view method) {
   if (method == "strip") return strip_provider();
   if (method == "bem") return bem_provider();
   if (method == "import") return import_provider();
-  // The slot for WAMIT output files (io/wamit.hpp): `if (method == "wamit") return wamit_provider();`.
-  throw InvalidArgument("hydrodynamics.method [-] must be bem, strip or import, got " + std::string(method));
+  if (method == "wamit") return wamit_provider();
+  throw InvalidArgument("hydrodynamics.method [-] must be bem, strip, import or wamit, got " + std::string(method));
 }
 
 bem::Mesh case_mesh(const Case& c) {

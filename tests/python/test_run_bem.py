@@ -5,7 +5,9 @@ satisfy their defining equation, and the import provider given the same coeffici
 file reproduces the 3-D provider's RAOs."""
 import json
 import math
+import os
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -79,3 +81,51 @@ def test_natural_periods_solve_their_equation(coarse_run):
     assert re.search(r"\| heave \| [0-9.]+ \|.*\| 28\.3 \| ", summary)
     assert re.search(r"\| pitch \| [0-9.]+ \|.*\| 23\.9 \| ", summary)
     assert "in finite depth 216 m" in summary  # the case's depth (Table 1), not deep water
+
+
+CLI = os.environ.get("NAMI_CLI")
+
+
+@pytest.mark.skipif(not CLI, reason="NAMI_CLI is not set (the CLI was not built)")
+def test_wamit_provider_reproduces_the_panel_solvers_raos(coarse_run, tmp_path):
+    """`nami hydro bem --format wamit` on the same case, mesh, frequencies and headings, read back by
+    hydrodynamics.method = "wamit": the RAOs equal the 3-D provider's to the files' 7 significant digits."""
+    out, _ = coarse_run
+    bem = netCDF4.Dataset(out / "results.nc")
+    omega = np.asarray(bem["omega"][:])
+    hs = json.loads((out / "results.json").read_text())["stages"]["hydrostatics"]["values"]
+    g_z = hs["kg"] - hs["draft"]  # G in the mesh frame (z = 0 at the free surface)
+    case = tmp_path / "coarse.toml"
+    case.write_text(coarse_text())
+    prefix = tmp_path / "semi"
+    betas = ",".join(str(15 * k) for k in range(24))  # the 24 relative headings' wave directions (180 - chi)
+    subprocess.run([CLI, "hydro", "bem", "--case", str(case), "--panel-size", "60", "--omega", ",".join(repr(float(w)) for w in omega),
+                    "--headings-deg", betas, "--rotation-centre", f"0,0,{g_z!r}", "--format", "wamit", "-o", str(prefix)],
+                   check=True, capture_output=True)
+    text = coarse_text().replace('method = "bem"', f'method = "wamit"\nfile = "{prefix}"\nreference_point_m = [0.0, 0.0, {g_z!r}]')
+    wamit_out = tmp_path / "out"
+    st.run(st.parse_case(text, str(case)), wamit_out, plots=False)
+    wamit = netCDF4.Dataset(wamit_out / "results.nc")
+    summary = json.loads((wamit_out / "results.json").read_text())["stages"]["hydrodynamics"]
+    assert summary["provider"] == "wamit" and "WAMIT files" in summary["method"]
+    a, b = np.asarray(bem["rao_amplitude"][:]), np.asarray(wamit["rao_amplitude"][:])
+    np.testing.assert_allclose(b, a, rtol=1e-5, atol=1e-6 * a.max())
+    for mode in ("heave", "pitch"):
+        assert summary[f"natural_period_{mode}"] == pytest.approx(
+            json.loads((out / "results.json").read_text())["stages"]["hydrodynamics"][f"natural_period_{mode}"], rel=1e-5)
+
+
+def test_wamit_case_keys_are_checked(tmp_path):
+    import nami
+
+    base = coarse_text()
+    with pytest.raises(nami.InvalidArgument, match=r"hydrodynamics.file: file .*missing\.1 does not exist"):
+        st.parse_case(base.replace('method = "bem"', 'method = "wamit"\nfile = "missing"'), str(tmp_path / "c.toml"))
+    with pytest.raises(nami.InvalidArgument, match=r"needs hydrodynamics.file"):
+        st.parse_case(base.replace('method = "bem"', 'method = "wamit"'), str(tmp_path / "c.toml"))
+    (tmp_path / "semi.1").write_text("")
+    with pytest.raises(nami.InvalidArgument, match=r"reference_point_m \[m\] must be 3 numbers"):
+        st.parse_case(base.replace('method = "bem"', 'method = "wamit"\nfile = "semi"\nreference_point_m = [0.0, 1.0]'),
+                      str(tmp_path / "c.toml"))
+    with pytest.raises(nami.InvalidArgument, match=r"wamit_ulen_m"):
+        st.parse_case(base.replace('method = "bem"', 'method = "wamit"\nfile = "semi"\nwamit_ulen_m = -2.0'), str(tmp_path / "c.toml"))

@@ -77,7 +77,8 @@ struct CaseSeas {
 /// Where the hydrodynamics stage takes its tables from ([hydrodynamics], workflow/hydrodynamics_provider.hpp).
 struct CaseHydrodynamics {
   /// The provider: "bem" (the 3-D panel solver, nami::bem), "strip" (the 2-D region-matching section applied
-  /// through the loaded width, Nagasaki 1982) or "import" (coefficients from a capytaine NetCDF file). A case
+  /// through the loaded width, Nagasaki 1982), "import" (coefficients from a capytaine NetCDF file) or "wamit"
+  /// (WAMIT output files .1, .3). A case
   /// written before providers existed gives method = "galerkin" or "classical": the strip with that matching;
   /// without [hydrodynamics] a case keeps the strip (the built-in case names "bem").
   std::string method = "strip";
@@ -86,7 +87,10 @@ struct CaseHydrodynamics {
   double tolerance = 1e-6;          ///< strip: relative tolerance of the automatic choice (0, 0.1]
   double panel_size = 0.0;          ///< bem: target panel edge [m]; 0: the body's largest extent / 20
   bool deep_water = false;          ///< bem: solve in infinite depth whatever environment.depth_m (stated in the outputs)
-  std::filesystem::path file;       ///< import: the capytaine NetCDF, resolved against the case's folder
+  std::filesystem::path file;       ///< import: the capytaine NetCDF; wamit: the files' prefix (PREFIX.1 ...);
+                                    ///< resolved against the case's folder
+  double wamit_ulen = 1.0;          ///< wamit: WAMIT's length scale ULEN of the files [m], > 0
+  std::vector<double> reference_point{0.0, 0.0, 0.0};  ///< wamit: the files' rotation centre, mesh frame [m]
   bool strip_beside = true;         ///< bem and import: the strip's results too where it applies (hydrodynamics_strip.csv)
 };
 

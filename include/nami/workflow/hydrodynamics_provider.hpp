@@ -6,8 +6,8 @@
 //   bem     the 3-D panel solver (nami::bem) on the wetted surface of the same body description as the
 //           hydrostatics (bem::mesh_body), any headings;
 //   import  added mass, damping and exciting forces from a capytaine NetCDF file (io::read_bem_netcdf);
-//   wamit   (slot) WAMIT .1/.3 files: a provider reading them (io/wamit.hpp, being written) joins here, as
-//           make_hydrodynamics_provider("wamit"), with the same 3-D step as bem and import.
+//   wamit   added mass, damping and exciting forces from WAMIT output files PREFIX.1 and .3 (or .2)
+//           (io::read_wamit), about the case's hydrodynamics.reference_point_m, with the same 3-D step.
 //
 // Every provider yields HydrodynamicTables: per relative heading (0 head seas, pi/2 beam seas from starboard)
 // the RAOs, the mean drift along the wave travel and the six-dof coefficients behind them, on one frequency
@@ -49,7 +49,8 @@ using HydrodynamicsProviderPtr = std::unique_ptr<const HydrodynamicsProvider>;
 HydrodynamicsProviderPtr strip_provider();
 HydrodynamicsProviderPtr bem_provider();
 HydrodynamicsProviderPtr import_provider();
-/// By name (bem, strip, import); InvalidArgument naming hydrodynamics.method otherwise.
+HydrodynamicsProviderPtr wamit_provider();
+/// By name (bem, strip, import, wamit); InvalidArgument naming hydrodynamics.method otherwise.
 HydrodynamicsProviderPtr make_hydrodynamics_provider(std::string_view method);
 
 /// The wave direction [rad, going-to, counter-clockwise from +x] of a relative heading chi [rad]: pi - chi.

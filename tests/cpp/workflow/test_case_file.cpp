@@ -311,7 +311,7 @@ TEST(CaseFile, HydrodynamicsAndStatisticsKeys) {
   EXPECT_FALSE(parse_case(std::string(minimal) + "[outputs]\nformats = [\"csv\"]\n", "case.toml").outputs.netcdf);
   // Every new key: unknown, wrong type, missing unit, out of range, NaN; each names the key and its line.
   const std::string m(minimal);
-  expect_error(m + edit(hydro, "\"classical\"", "\"fem\""), 21, "hydrodynamics.method [-] must be bem, strip or import (or galerkin or classical: the strip), got fem");
+  expect_error(m + edit(hydro, "\"classical\"", "\"fem\""), 21, "hydrodynamics.method [-] must be bem, strip, import or wamit (or galerkin or classical: the strip), got fem");
   expect_error(m + "[hydrodynamics]\nmethod = \"strip\"\nmatching = \"fem\"\n", 22, "hydrodynamics.matching [-] must be galerkin or classical, got fem");
   expect_error(m + "[hydrodynamics]\nmethod = \"import\"\n", 21, "hydrodynamics.method = \"import\" needs hydrodynamics.file");
   expect_error(m + "[hydrodynamics]\nmethod = \"import\"\nfile = \"no_such_file.nc\"\n", 22, "hydrodynamics.file: file no_such_file.nc does not exist");
