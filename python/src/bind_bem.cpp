@@ -8,6 +8,7 @@
 
 #include "common.hpp"
 #include "nami/bem/body_mesh.hpp"
+#include "nami/bem/hemisphere_multipole.hpp"
 #include "nami/bem/mesh_io.hpp"
 #include "nami/bem/post_processing.hpp"
 #include "nami/bem/solver.hpp"
@@ -52,6 +53,28 @@ void bind_bem(nb::module_& m) {
   m.def("_bem_json", &solve_to_json, "mesh"_a.none(), "body"_a.none(), "panel_size"_a, "omega"_a, "wave_direction"_a, "depth"_a, "rho"_a,
         "g"_a, "rotation_centre"_a, "threads"_a, "lid"_a, "symmetry"_a, "mass"_a.none(), "cog"_a, "gyradius"_a, "near_field"_a,
         "The panel method's results as xarray's Dataset.to_dict() JSON (use nami.hydro.bem).");
+  m.def(
+      "hemisphere_multipole",
+      [](double ka, const std::string& mode, int multipoles) {
+        const auto r = bem::hemisphere_multipole(ka, bem::hemisphere_mode_from_string(mode), multipoles);
+        nb::dict d;
+        d["added_mass"] = r.added_mass;
+        d["damping"] = r.damping;
+        d["damping_far_field"] = r.damping_far_field;
+        d["residual"] = r.residual;
+        d["multipoles"] = r.multipoles;
+        return d;
+      },
+      "ka"_a, "mode"_a = "heave", "multipoles"_a = 32,
+      "The floating hemisphere (radius a, centre on the free surface) heaving or surging in deep water by the multipole\n"
+      "method of Havelock (1955) and Hulme (1982): the panel method's reference (docs/theory/hemisphere_multipole.md).\n"
+      "ka: K a = omega^2 a / g [-], in [0, 20], or inf (0: rigid-lid limit; inf: phi = 0 on the free surface);\n"
+      "mode: \"heave\" or \"surge\"; multipoles: wave-free multipoles N in [1, 100].\n"
+      "Returns a dict in Hulme's non-dimensional form: added_mass = A / (rho (2/3) pi a^3) [-], damping =\n"
+      "B / (rho (2/3) pi a^3 omega) [-] from the pressure on the body, damping_far_field the same from the radiated\n"
+      "wave's energy flux [-], residual (rms body-condition residual per unit normal velocity [-]), multipoles.\n"
+      "Multiply by rho [kg/m^3] (2/3) pi a^3 [m^3] (and omega [rad/s]) for A [kg] and B [kg/s].\n"
+      "Bad input raises nami.InvalidArgument naming the parameter.");
 }
 
 }  // namespace nami::python

@@ -1,6 +1,6 @@
 // The floating hemisphere by multipoles (include/nami/bem/hemisphere_multipole.hpp) against its closed-form
 // limits, the Legendre series of the two limits that have no closed form, the Haskind-Newman energy identity,
-// its own convergence in the number of multipoles, and Hulme's (1982) Table 2 (tests/reference).
+// its own convergence in the number of multipoles, and Hulme's (1982) Tables 1 (heave) and 2 (surge) (tests/reference).
 #include <cmath>
 #include <limits>
 #include <string>
@@ -129,6 +129,18 @@ TEST(HemisphereMultipole, MatchesHulmeTable2Surge) {
     }
   }
   EXPECT_EQ(checked, 25 + 12);
+}
+
+TEST(HemisphereMultipole, MatchesHulmeTable1Heave) {
+  // every one of the 25 rows, added mass and damping, to half a unit of the 4th decimal printed
+  const auto rows = nami::testing::read_reference_csv("hulme1982_table1_heave.csv");
+  ASSERT_EQ(rows.size(), 25u);
+  for (const auto& row : rows) {
+    const double ka = nami::testing::number(row, "ka");
+    const auto r = hemisphere_multipole(ka, heave);
+    EXPECT_NEAR(r.added_mass, nami::testing::number(row, "added_mass"), 5e-5) << "ka = " << ka;
+    EXPECT_NEAR(r.damping, nami::testing::number(row, "damping"), 5e-5) << "ka = " << ka;
+  }
 }
 
 TEST(HemisphereMultipole, InvalidInputIsRejected) {
