@@ -17,6 +17,11 @@ namespace test_hemisphere_multipole {
 const double inf = std::numeric_limits<double>::infinity();
 constexpr auto heave = HemisphereMode::heave;
 constexpr auto surge = HemisphereMode::surge;
+#ifdef NAMI_SANITIZE_BUILD
+constexpr std::size_t row_stride = 5;  // the sanitizer build (5-10x slower) checks every 5th row of the tables
+#else
+constexpr std::size_t row_stride = 1;
+#endif
 
 // The two limits without a closed form by Galerkin projection on the whole sphere (the image extends the
 // body condition to -|mu| in heave at K a = 0, sign(mu) sin(theta) in surge at K a = inf): each harmonic's
@@ -110,13 +115,15 @@ TEST(HemisphereMultipole, ConvergesInTheNumberOfMultipoles) {
 TEST(HemisphereMultipole, MatchesHulmeTable2Surge) {
   const auto rows = nami::testing::read_reference_csv("hulme1982_table2_surge.csv");
   ASSERT_EQ(rows.size(), 27u);
-  int checked = 0;
-  for (const auto& row : rows) {
+  std::size_t checked = 0, expected = 0;
+  for (std::size_t i = 0; i < rows.size(); i += row_stride) {
+    const auto& row = rows[i];
     const std::string ka_text = row.at("ka");
     const double ka = ka_text == "inf" ? inf : std::stod(ka_text);
     const auto r = hemisphere_multipole(ka, surge, std::isinf(ka) ? 100 : 32);
     // half a unit of the 4th decimal printed (0.001 in the transcription's first damping: half of its digit)
     const std::string note = row.at("note");
+    expected += (note.rfind("suspect", 0) != 0 ? 1 : 0) + (row.at("damping").empty() ? 0 : 1);
     if (note.rfind("suspect", 0) != 0) {
       const double tolerance = note.rfind("last digit", 0) == 0 ? 1e-4 : 5e-5;
       EXPECT_NEAR(r.added_mass, nami::testing::number(row, "added_mass"), tolerance) << "ka = " << ka_text;
@@ -128,14 +135,16 @@ TEST(HemisphereMultipole, MatchesHulmeTable2Surge) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 25 + 12);
+  EXPECT_EQ(checked, expected);
+  if (row_stride == 1) EXPECT_EQ(checked, 25u + 12u);
 }
 
 TEST(HemisphereMultipole, MatchesHulmeTable1Heave) {
   // every one of the 25 rows, added mass and damping, to half a unit of the 4th decimal printed
   const auto rows = nami::testing::read_reference_csv("hulme1982_table1_heave.csv");
   ASSERT_EQ(rows.size(), 25u);
-  for (const auto& row : rows) {
+  for (std::size_t i = 0; i < rows.size(); i += row_stride) {
+    const auto& row = rows[i];
     const double ka = nami::testing::number(row, "ka");
     const auto r = hemisphere_multipole(ka, heave);
     EXPECT_NEAR(r.added_mass, nami::testing::number(row, "added_mass"), 5e-5) << "ka = " << ka;

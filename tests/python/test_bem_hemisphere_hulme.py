@@ -1,0 +1,56 @@
+"""The panel method (nami.hydro.bem, the user path) against the floating hemisphere's multipole solution
+(nami.hydro.hemisphere_multipole, Hulme 1982), and the reference's own Python interface. Coarse meshes only: the
+convergence study to 4096 panels is bench/bem_hemisphere_hulme.py (docs/verification.md, "Issue 10: Hulme (1982)
+floating hemisphere")."""
+import math
+
+import pytest
+
+import nami
+from nami import hydro
+
+G, RHO, VOLUME = 9.81, 1000.0, 2.0 * math.pi / 3.0  # a = 1 m
+
+# Errors nami / multipole - 1 measured at K a = 1 (2026-12-17, lid and symmetry "auto"): 256 panels surge A +4.18 %,
+# B +5.77 %, heave A +2.54 %, B +2.65 %; 576 panels +3.01 %, +4.45 %, +1.96 %, +1.60 %. The bounds are the
+# 576-panel errors x 1.1; the 256-panel errors must be larger (first-order convergence from above).
+BOUND_576 = {("surge", "A"): 0.0331, ("surge", "B"): 0.0490, ("heave", "A"): 0.0216, ("heave", "B"): 0.0176}
+
+
+def coefficients(n_theta, ka):
+    omega = math.sqrt(ka * G)
+    h = 0.5 * math.pi / n_theta * (1.0 + 1e-4)  # n_theta x 4 n_theta panels
+    ds = hydro.bem([omega], [0.0], body="hemisphere:1", panel_size=h, g=G, rho=RHO, symmetry="auto", threads=1)
+    out = {}
+    for mode, dof in (("surge", "Surge"), ("heave", "Heave")):
+        out[(mode, "A")] = float(ds.added_mass.sel(radiating_dof=dof, influenced_dof=dof)[0]) / (RHO * VOLUME)
+        out[(mode, "B")] = float(ds.radiation_damping.sel(radiating_dof=dof, influenced_dof=dof)[0]) / (RHO * VOLUME * omega)
+    return out
+
+
+def test_panel_method_approaches_the_multipole_solution_at_ka_1():
+    coarse, finer = coefficients(8, 1.0), coefficients(12, 1.0)
+    for (mode, q), bound in BOUND_576.items():
+        ref = hydro.hemisphere_multipole(1.0, mode)["added_mass" if q == "A" else "damping"]
+        e_coarse, e_finer = coarse[(mode, q)] / ref - 1.0, finer[(mode, q)] / ref - 1.0
+        assert 0.0 < e_finer < bound, (mode, q, e_finer)
+        assert e_finer < e_coarse, (mode, q, e_coarse, e_finer)
+
+
+def test_multipole_reference_interface():
+    r = hydro.hemisphere_multipole(1.0, "heave")
+    assert set(r) == {"added_mass", "damping", "damping_far_field", "residual", "multipoles"}
+    assert r["multipoles"] == 32
+    assert r["added_mass"] == pytest.approx(0.4284, abs=5e-5)  # Hulme (1982) Table 1
+    assert r["damping"] == pytest.approx(0.2484, abs=5e-5)
+    assert r["damping_far_field"] == pytest.approx(r["damping"], rel=1e-5)
+    assert hydro.hemisphere_multipole(float("inf"), "heave")["added_mass"] == pytest.approx(0.5, abs=1e-12)
+    assert hydro.hemisphere_multipole(0.0, "surge")["added_mass"] == pytest.approx(0.5, abs=1e-12)
+    assert "K a = omega^2 a / g [-]" in hydro.hemisphere_multipole.__doc__
+    for bad in (float("nan"), -0.1, 25.0):
+        with pytest.raises(nami.InvalidArgument, match="ka"):
+            hydro.hemisphere_multipole(bad, "surge")
+    with pytest.raises(ValueError, match="mode"):
+        hydro.hemisphere_multipole(1.0, "sway")
+    with pytest.raises(nami.InvalidArgument, match="multipoles"):
+        hydro.hemisphere_multipole(1.0, "heave", 0)
