@@ -13,7 +13,8 @@ Richardson extrapolation in the panel size h ~ 1/sqrt(panels): the observed orde
 (f_i = f_inf + C h_i^p solved for p by bisection) and f_inf from the two finest with that p; also with p = 1.
 
 Run (from the worktree, after building _core):
-  PYTHONPATH=build/python .venv/bin/python bench/bem_hemisphere_hulme.py [--lid auto|on|off] [--finest] [--out FILE.json]
+  PYTHONPATH=build/python .venv/bin/python bench/bem_hemisphere_hulme.py [--lid auto|on|off] [--finest | --n-theta 8,16]
+      [--out FILE.json]
 """
 import argparse
 import json
@@ -76,10 +77,13 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lid", default="auto")
     parser.add_argument("--finest", action="store_true", help="add the 40 x 160 = 6400-panel mesh")
+    parser.add_argument("--n-theta", help="comma-separated n_theta list instead (n_theta x 4 n_theta panels)")
     parser.add_argument("--out")
     args = parser.parse_args()
     ref = reference_table()
     n_thetas = [8, 16, 24, 32] + ([40] if args.finest else [])
+    if args.n_theta:
+        n_thetas = [int(x) for x in args.n_theta.split(",")]
     omegas = [math.sqrt(ka * G / A) for ka in KAS]
     results = []
     for n in n_thetas:
@@ -111,9 +115,9 @@ def main():
                 exact = ref[(ka, mode)][key]
                 f = [r[f"{mode}_{q}_{ka}"] for r in results]
                 h = [r["h"] for r in results]
-                p = observed_order(h[-3:], f[-3:])
+                p = observed_order(h[-3:], f[-3:]) if len(f) >= 3 else None
                 rich_p = richardson(h, f, p) if p else float("nan")
-                rich_1 = richardson(h, f, 1.0)
+                rich_1 = richardson(h, f, 1.0) if len(f) >= 2 else float("nan")
                 err = [v / exact - 1.0 for v in f]
                 within = abs(err[-1]) <= 0.01
                 cells = " | ".join(f"{v:.4f} ({100 * e:+.2f} %)" for v, e in zip(f, err))
