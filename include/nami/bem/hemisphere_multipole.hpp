@@ -32,7 +32,7 @@ struct HemisphereMultipoleResult {
 
 /// The hemisphere's added mass and damping at the non-dimensional wavenumber K a = omega^2 a / g [-],
 /// in [0, 20] or +inf (the two limits), with N = `multipoles` in [1, 100] wave-free multipoles;
-/// InvalidArgument otherwise. About 1 ms per call at N = 32.
+/// InvalidArgument otherwise. About 10 ms of CPU per call at N = 32 (docs/benchmarks.md).
 HemisphereMultipoleResult hemisphere_multipole(double ka, HemisphereMode mode, int multipoles = 32);
 
 /// The largest finite K a accepted [-]: beyond it the waterline boundary layer e^{Kz} needs more
