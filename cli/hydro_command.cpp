@@ -30,6 +30,8 @@ namespace nami::cli {
 
 // `nami hydro bem` (cli/hydro_bem_command.cpp), registered under this group.
 void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands);
+// `nami hydro hemisphere` (cli/hydro_hemisphere_command.cpp): the multipole reference.
+void add_hydro_hemisphere_command(CLI::App& hydro, std::vector<Command>& commands);
 
 namespace hydro_command {
 
@@ -486,6 +488,7 @@ void add_hydro_command(CLI::App& root, std::vector<Command>& commands) {
 
   add_hydro_bem_command(*hydro, commands);
   add_hydro_cylinder_command(*hydro, commands);
+  add_hydro_hemisphere_command(*hydro, commands);
 }
 
 }  // namespace nami::cli

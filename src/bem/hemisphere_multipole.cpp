@@ -173,7 +173,7 @@ HemisphereMultipoleResult hemisphere_multipole(double ka, HemisphereMode mode, i
   const double volume = 2.0 * pi / 3.0;
   const Complex force = -(heave ? 2.0 * pi : pi) * integral / volume;
   out.added_mass = force.real();
-  out.damping = force.imag();
+  out.damping = waves ? force.imag() : 0.0;  // no waves radiate in the two limits
   // The energy flux of the outgoing wave 2 pi i K c0 e^{Kz} H0(KR) (heave) or its R-derivative (eq. 13)
   if (waves) {
     const double c0 = std::norm(c[0]);

@@ -2,7 +2,10 @@
 (nami.hydro.hemisphere_multipole, Hulme 1982), and the reference's own Python interface. Coarse meshes only: the
 convergence study to 4096 panels is bench/bem_hemisphere_hulme.py (docs/verification.md, "Issue 10: Hulme (1982)
 floating hemisphere")."""
+import json
 import math
+import os
+import subprocess
 
 import pytest
 
@@ -54,3 +57,21 @@ def test_multipole_reference_interface():
         hydro.hemisphere_multipole(1.0, "sway")
     with pytest.raises(nami.InvalidArgument, match="multipoles"):
         hydro.hemisphere_multipole(1.0, "heave", 0)
+
+
+@pytest.mark.skipif(not os.environ.get("NAMI_CLI"), reason="NAMI_CLI is not set (the CLI was not built)")
+def test_cli_hemisphere():
+    cli = os.environ["NAMI_CLI"]
+    r = subprocess.run([cli, "hydro", "hemisphere", "--ka", "1,inf", "--mode", "heave", "--format", "json"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)["rows"]
+    assert [row["ka"] for row in rows] == [1.0, "inf"]
+    assert rows[0]["added_mass"] == pytest.approx(0.4284, abs=5e-5)  # Hulme (1982) Table 1
+    assert rows[1]["added_mass"] == pytest.approx(0.5, abs=1e-12)
+    r = subprocess.run([cli, "hydro", "hemisphere", "--ka", "0.5:1:0.5", "--format", "csv"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[1] == "ka,mode,added_mass,damping,damping_far_field,residual"
+    assert len(r.stdout.splitlines()) == 2 + 4
+    for bad in (["--ka", "nan"], ["--ka", "1,x"], ["--ka", "30"], ["--ka", "1", "--mode", "sway"], ["--ka", "1", "--multipoles", "0"]):
+        r = subprocess.run([cli, "hydro", "hemisphere", *bad], capture_output=True, text=True)
+        assert r.returncode == 2, (bad, r.stdout, r.stderr)

@@ -32,7 +32,9 @@ struct HemisphereMultipoleResult {
 
 /// The hemisphere's added mass and damping at the non-dimensional wavenumber K a = omega^2 a / g [-],
 /// in [0, 20] or +inf (the two limits), with N = `multipoles` in [1, 100] wave-free multipoles;
-/// InvalidArgument otherwise. About 10 ms of CPU per call at N = 32 (docs/benchmarks.md).
+/// InvalidArgument otherwise. About 10 ms of CPU per call at N = 32 (docs/benchmarks.md). Surge at K a = inf
+/// converges slowly in N (the doubled body condition jumps at the waterline): 0.27313 at N = 32, 0.27323 at
+/// N = 100 against the series' 0.273239; use N = 100 there.
 HemisphereMultipoleResult hemisphere_multipole(double ka, HemisphereMode mode, int multipoles = 32);
 
 /// The largest finite K a accepted [-]: beyond it the waterline boundary layer e^{Kz} needs more
