@@ -136,7 +136,9 @@ TEST(HemisphereMultipole, MatchesHulmeTable2Surge) {
     }
   }
   EXPECT_EQ(checked, expected);
-  if (row_stride == 1) EXPECT_EQ(checked, 25u + 12u);
+  if (row_stride == 1) {
+    EXPECT_EQ(checked, 25u + 12u);
+  }
 }
 
 TEST(HemisphereMultipole, MatchesHulmeTable1Heave) {
