@@ -98,9 +98,9 @@ std::vector<StripInput> strip_inputs(const Case& c, const hydro::HydrostaticRepo
     in.props.mass = st.mass / l;
     in.props.kg = st.kg - keel;
     in.props.height = c.structure.body.highest_point() - keel;
-    const std::optional<double> inertia = beam ? (c.structure.inertia_roll ? c.structure.inertia_roll : st.inertia_roll)
+    const std::optional<double> section_inertia = beam ? (c.structure.inertia_roll ? c.structure.inertia_roll : st.inertia_roll)
                                                : (c.structure.inertia_pitch ? c.structure.inertia_pitch : st.inertia_pitch);
-    if (inertia) in.props.gyradius = std::sqrt(*inertia / st.mass);
+    if (section_inertia) in.props.gyradius = std::sqrt(*section_inertia / st.mass);
     if (c.mooring) in.props.mooring[hydro::surge][hydro::surge] = c.mooring->stiffness / l;
     inputs.push_back(in);
   }
