@@ -2,7 +2,8 @@
 //   nami ship section ...   one 2-D section of any shape (offsets CSV or a Lewis form) in deep water by Frank's
 //                           close-fit method: added mass, damping, exciting forces per unit length in
 //                           capytaine's layout (dofs Sway, Heave, Roll); text, JSON, CSV or NetCDF
-//   nami ship hydrostatics  a hull (offsets table or the Wigley hull): volume, LCB, KB, KM, sectional areas
+//   nami ship hydrostatics  a hull (offsets table, the Wigley hull or a parametric hull from L, B, T, Cb, Cw, Cm,
+//                           LCB): volume, LCB, KB, KM, sectional areas
 //   nami ship motions       heave and pitch RAOs at forward speed by STF strip theory, written as RAO tables that
 //                           `nami response` and `nami longterm` read
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "command.hpp"
@@ -22,8 +24,10 @@
 #include "nami/io/section_offsets.hpp"
 #include "nami/response/transfer_function.hpp"
 #include "nami/ship/hull.hpp"
+#include "nami/ship/parametric_hull.hpp"
 #include "nami/ship/section.hpp"
 #include "nami/ship/strip_theory.hpp"
+#include "nami/ship/weight_distribution.hpp"
 #include <nlohmann/json.hpp>
 #include "output.hpp"
 
@@ -68,6 +72,54 @@ std::vector<double> parse_numbers(const std::string& text, std::string_view name
   }
   if (v.size() != count) check::fail(name, unit, domain, std::string_view(text));
   return v;
+}
+
+// KEY=VALUE,KEY=VALUE: every key among `keys` (each required unless it has a default in `defaults`).
+std::map<std::string, double> parse_key_values(const std::string& text, std::string_view flag, const std::vector<std::string>& keys,
+                                               const std::map<std::string, double>& defaults = {}) {
+  std::string allowed;
+  for (const auto& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
+  std::map<std::string, double> out = defaults;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const auto comma = std::min(text.find(',', start), text.size());
+    const std::string field = text.substr(start, comma - start);
+    const auto eq = field.find('=');
+    const std::string key = field.substr(0, eq);
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      check::fail(std::string(flag), "-", "KEY=VALUE pairs with KEY in {" + allowed + "}", std::string_view(field));
+    const std::string value = field.substr(eq + 1);
+    try {
+      std::size_t used = 0;
+      out[key] = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument("trailing characters");
+    } catch (const std::exception&) {
+      check::fail(std::string(flag) + " " + key, "-", "a number", std::string_view(value));
+    }
+    start = comma + 1;
+  }
+  for (const auto& k : keys)
+    if (!out.count(k)) check::fail(std::string(flag), "-", "every key of {" + allowed + "} (" + k + " is missing)", std::string_view(text));
+  return out;
+}
+
+// --parametric L=..,B=..,T=..,Cb=..,Cw=..,Cm=..,LCB=..[,pmb=..] (m, m, m, -, -, -, m forward of midship, fraction of L).
+ship::ParametricHull parametric_from_flag(const std::string& text, int stations, int points, std::string& source) {
+  const auto v = parse_key_values(text, "--parametric", {"L", "B", "T", "Cb", "Cw", "Cm", "LCB", "pmb"}, {{"pmb", 0.0}});
+  ship::ParametricHullParticulars p;
+  p.length = v.at("L"), p.beam = v.at("B"), p.draft = v.at("T");
+  p.block_coefficient = v.at("Cb"), p.waterplane_coefficient = v.at("Cw"), p.midship_coefficient = v.at("Cm");
+  p.lcb = v.at("LCB"), p.parallel_middle_body = v.at("pmb");
+  p.stations = stations, p.points = points;
+  auto hull = ship::parametric_hull(p);
+  int lewis = 0, chine = 0;
+  for (auto k : hull.kind) lewis += k == ship::ParametricSectionKind::lewis, chine += k == ship::ParametricSectionKind::chine;
+  source = fmt::format("parametric hull L = {} m, B = {} m, T = {} m, Cb = {}, Cw = {}, Cm = {}, LCB = {} m, pmb = {}; exponents: "
+                       "areas {:.5g} aft, {:.5g} fore, waterline {:.5g} aft, {:.5g} fore; {} Lewis and {} chine sections",
+                       p.length, p.beam, p.draft, p.block_coefficient, p.waterplane_coefficient, p.midship_coefficient, p.lcb,
+                       p.parallel_middle_body, hull.sac_exponent_aft, hull.sac_exponent_fore, hull.waterline_exponent_aft,
+                       hull.waterline_exponent_fore, lewis, chine);
+  return hull;
 }
 
 ship::SectionOffsets section_offsets(const SectionCommandOptions& o) {
@@ -186,7 +238,7 @@ int run_section(const SectionCommandOptions& o) {
 }
 
 struct HydrostaticsCommandOptions {
-  std::string table, wigley;
+  std::string table, wigley, parametric;
   int stations = 41, points = 40;
   double rho = sea_water_density;
   std::string format = "text", output;
@@ -194,12 +246,18 @@ struct HydrostaticsCommandOptions {
 
 int run_hydrostatics(const HydrostaticsCommandOptions& o) {
   if (o.format != "text" && o.format != "json") check::fail("--format", "-", "text or json", o.format);
-  if (o.table.empty() == o.wigley.empty()) throw InvalidArgument("give exactly one of --offsets-table HULL.csv and --wigley L,B,T");
+  if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
+    throw InvalidArgument("give exactly one of --offsets-table HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
   ship::Hull hull;
   std::string source;
+  std::vector<std::string> kinds;
   if (!o.table.empty()) {
     hull = io::read_hull_offsets(o.table);
     source = o.table;
+  } else if (!o.parametric.empty()) {
+    const auto p = parametric_from_flag(o.parametric, o.stations, o.points, source);
+    hull = p.hull;
+    for (auto k : p.kind) kinds.emplace_back(ship::to_string(k));
   } else {
     const auto v = parse_numbers(o.wigley, "--wigley", "m, m, m", "three numbers L,B,T");
     hull = ship::wigley_hull(v[0], v[1], v[2], o.stations, o.points);
@@ -222,6 +280,7 @@ int run_hydrostatics(const HydrostaticsCommandOptions& o) {
                           {"block_coefficient", h.block_coefficient},
                           {"station_x_m", hull.x},
                           {"sectional_area_m2", h.sectional_area}};
+    if (!kinds.empty()) out["section_kind"] = kinds;
     emit(out.dump(1) + "\n", o.output);
     return 0;
   }
@@ -231,13 +290,14 @@ int run_hydrostatics(const HydrostaticsCommandOptions& o) {
       "waterplane area {:.6g} m^2, LCF {:.5g} m, BM_T {:.5g} m, KM_T {:.5g} m, BM_L {:.5g} m\n\n{:>10} {:>14}\n{:>10} {:>14}\n",
       source, o.rho, hull.x.size(), h.volume, h.displacement, h.lcb, h.kb, h.draft, h.block_coefficient, h.waterplane_area, h.lcf,
       h.bm_transverse, h.km_transverse, h.bm_longitudinal, "x", "area", "m", "m^2");
-  for (std::size_t i = 0; i < hull.x.size(); ++i) text += fmt::format("{:10.4f} {:14.6g}\n", hull.x[i], h.sectional_area[i]);
+  for (std::size_t i = 0; i < hull.x.size(); ++i)
+    text += fmt::format("{:10.4f} {:14.6g}{}\n", hull.x[i], h.sectional_area[i], kinds.empty() ? "" : "  " + kinds[i]);
   emit(text, o.output);
   return 0;
 }
 
 struct MotionsCommandOptions {
-  std::string table, wigley;
+  std::string table, wigley, parametric, fukuda_weights;
   int stations = 21, points = 20;
   std::optional<double> speed, froude;
   std::string headings = "0:180:15", omega_grid;
@@ -254,11 +314,13 @@ struct MotionsCommandOptions {
 };
 
 ship::Hull motions_hull(const MotionsCommandOptions& o, std::string& source) {
-  if (o.table.empty() == o.wigley.empty()) throw InvalidArgument("give exactly one of --hull HULL.csv and --wigley L,B,T");
+  if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
+    throw InvalidArgument("give exactly one of --hull HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
   if (!o.table.empty()) {
     source = o.table;
     return io::read_hull_offsets(o.table);
   }
+  if (!o.parametric.empty()) return parametric_from_flag(o.parametric, o.stations, o.points, source).hull;
   const auto v = parse_numbers(o.wigley, "--wigley", "m, m, m", "three numbers L,B,T");
   source = "Wigley hull L = " + check::format_number(v[0]) + " m, B = " + check::format_number(v[1]) + " m, T = " + check::format_number(v[2]) + " m";
   return ship::wigley_hull(v[0], v[1], v[2], o.stations, o.points);
@@ -286,17 +348,27 @@ int run_motions(const MotionsCommandOptions& o) {
   for (double& b : heading) b = check::in_range(b, 0.0, 180.0, "--headings-deg", "deg") * deg_to_rad;
   const ship::StripTheory strip(hull, env, options);
   const bool loads = !o.vbm_rao.empty() || !o.vsf_rao.empty();
-  if (loads && o.mass_table.empty() == !o.balanced_mass)
-    throw InvalidArgument("--vbm-rao/--vsf-rao need exactly one of --mass-per-length MASSES.csv and --balanced-mass");
-  if (!loads && (!o.mass_table.empty() || o.balanced_mass || o.loads_x))
-    throw InvalidArgument("--mass-per-length, --balanced-mass and --loads-x-m [m] are used only with --vbm-rao or --vsf-rao");
+  if (loads && !o.mass_table.empty() + o.balanced_mass + !o.fukuda_weights.empty() != 1)
+    throw InvalidArgument("--vbm-rao/--vsf-rao need exactly one of --mass-per-length MASSES.csv, --balanced-mass and --fukuda-weights");
+  if (!loads && (!o.mass_table.empty() || o.balanced_mass || !o.fukuda_weights.empty() || o.loads_x))
+    throw InvalidArgument("--mass-per-length, --balanced-mass, --fukuda-weights and --loads-x-m [m] are used only with --vbm-rao or --vsf-rao");
   std::vector<ship::StripResponse> rows;
   std::vector<std::complex<double>> vbm, vsf;
   std::string loads_comment;
   if (loads) {
     std::vector<double> mass;
+    std::string mass_source = o.balanced_mass ? "m = rho S(x)" : o.mass_table;
     if (o.balanced_mass) {
       for (double a : strip.hydrostatics().sectional_area) mass.push_back(env.rho * a);
+    } else if (!o.fukuda_weights.empty()) {
+      const auto v = parse_key_values(o.fukuda_weights, "--fukuda-weights",
+                                      {"W-kg", "aft", "fore", "aft-moment", "fore-moment", "aft-second", "fore-second"});
+      const auto weights = ship::FukudaWeights::from_fractions(v.at("W-kg"), length, v.at("aft"), v.at("fore"), v.at("aft-moment"),
+                                                               v.at("fore-moment"), v.at("aft-second"), v.at("fore-second"));
+      const auto distribution = ship::fukuda_weight_distribution(weights, length, 0.5 * (hull.x.front() + hull.x.back()));
+      mass = ship::station_masses(distribution, weights, hull.x);
+      mass_source = fmt::format("Fukuda's weights, trapezoids from midship of extent {:.4g} m aft and {:.4g} m fore", distribution.after.extent,
+                                distribution.fore.extent);
     } else {
       const auto table = io::read_station_masses(o.mass_table);
       if (table.x.size() != hull.x.size()) check::fail(o.mass_table + ": rows", "-", "one per hull station (" + std::to_string(hull.x.size()) + ")", static_cast<double>(table.x.size()));
@@ -319,7 +391,7 @@ int run_motions(const MotionsCommandOptions& o) {
         "\nloads at the station x = {:.6g} m (nearest to {:.6g} m): bending moment hogging positive, shear = net upward force on the part "
         "aft of it; mass {:.6g} kg ({}), displacement {:.6g} kg, LCG {:.6g} m, LCB {:.6g} m; still water: moment {:.6g} N m, shear {:.6g} N; "
         "the motions use the distribution's mass matrix",
-        hull.x[at], x0, sw.mass, o.balanced_mass ? "m = rho S(x)" : o.mass_table, sw.displacement, sw.lcg, sw.lcb, sw.moment[at], sw.shear[at]);
+        hull.x[at], x0, sw.mass, mass_source, sw.displacement, sw.lcg, sw.lcb, sw.moment[at], sw.shear[at]);
   } else {
     rows = strip.responses(omega, heading);
   }
@@ -371,6 +443,12 @@ int run_motions(const MotionsCommandOptions& o) {
   return 0;
 }
 
+constexpr const char* parametric_help =
+    "L=..,B=..,T=..,Cb=..,Cw=..,Cm=..,LCB=..[,pmb=..]: a hull from its particulars: length between perpendiculars L [m], beam B [m], "
+    "draft T [m], block, waterplane and midship coefficients [-], LCB [m] forward of midship, parallel middle body pmb [-] (fraction "
+    "of L, default 0); sectional-area curve and waterline 1 - t^n per half, Lewis sections (chine sections outside the Lewis "
+    "range); stations from AP (x = -L/2) to FP (docs/theory/parametric_hull.md)";
+
 }  // namespace ship_command
 
 void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
@@ -412,8 +490,9 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
                   "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x), each from the keel (y = 0) to the "
                   "waterline (z = 0); a station of zero half-breadths is a pointed end");
   hyd->add_option("--wigley", hs->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
-  hyd->add_option("--stations", hs->stations, "stations of the Wigley hull [-], odd")->capture_default_str();
-  hyd->add_option("--points", hs->points, "offsets per station of the Wigley hull [-]")->capture_default_str();
+  hyd->add_option("--parametric", hs->parametric, parametric_help);
+  hyd->add_option("--stations", hs->stations, "stations of the Wigley or parametric hull [-], odd")->capture_default_str();
+  hyd->add_option("--points", hs->points, "offsets per station of the Wigley hull, per Lewis section of the parametric hull [-]")->capture_default_str();
   hyd->add_option("--rho", hs->rho, "water density [kg/m^3]")->capture_default_str();
   hyd->add_option("--format", hs->format, "text | json")->capture_default_str();
   hyd->add_option("-o,--output", hs->output, "write to this file (atomically) instead of stdout");
@@ -431,8 +510,9 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
                   "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x, forward), each from the keel (y = 0) "
                   "to the waterline (z = 0); a station of zero half-breadths is a pointed end");
   mot->add_option("--wigley", mo->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
-  mot->add_option("--stations", mo->stations, "stations of the Wigley hull [-], odd")->capture_default_str();
-  mot->add_option("--points", mo->points, "offsets per station of the Wigley hull [-]")->capture_default_str();
+  mot->add_option("--parametric", mo->parametric, parametric_help);
+  mot->add_option("--stations", mo->stations, "stations of the Wigley or parametric hull [-], odd (4k + 1 for --fukuda-weights)")->capture_default_str();
+  mot->add_option("--points", mo->points, "offsets per station of the Wigley hull, per Lewis section of the parametric hull [-]")->capture_default_str();
   mot->add_option("--speed-m-per-s", mo->speed, "forward speed U [m/s] >= 0 (default 0)");
   mot->add_option("--froude", mo->froude, "Froude number Fn = U / sqrt(g L) [-] instead of --speed-m-per-s (L between the end stations)");
   mot->add_option("--headings-deg", mo->headings, "relative headings [deg] in [0, 180]: start:stop:step or a,b,c (0 = head seas)")->capture_default_str();
@@ -458,6 +538,11 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
                   "MASSES.csv: header `x [m],mass [kg/m]`, one row per hull station; its mass must equal the displacement and its LCG "
                   "the LCB within 0.5 % (of L for LCG); the motions then use its mass matrix");
   mot->add_flag("--balanced-mass", mo->balanced_mass, "the mass distribution m(x) = rho S(x) (weight = buoyancy at every station) instead of --mass-per-length");
+  mot->add_option("--fukuda-weights", mo->fukuda_weights,
+                  "W-kg=..,aft=..,fore=..,aft-moment=..,fore-moment=..,aft-second=..,fore-second=..: Fukuda's (1966 Table 2) weights: "
+                  "total mass W [kg], each body's mass / W [-], first moment about midship / (W L) [-] and second moment / (W L^2) [-], "
+                  "lever arms positive away from midship (L between the end stations, midship a station); a trapezoid per half "
+                  "matching the three moments (docs/theory/parametric_hull.md)");
   mot->add_option("--format", mo->format, "summary: text | json (with A33, A35, A53, A55, B33 ... per row)")->capture_default_str();
   mot->add_option("-o,--output", mo->output, "write the summary to this file (atomically) instead of stdout");
   commands.push_back({mot, [mo]() { return run_motions(*mo); }});

@@ -94,14 +94,15 @@ def hydrostatics(offsets_table=None, *, wigley=None, stations=41, points=40, rho
     return _compiled.wigley_hydrostatics(length, beam, draft, int(stations), int(points), rho)
 
 
-def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho):
+def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric=None):
     """The checks and conversions motions() and loads() share: exactly one hull, omega [rad/s] and headings_deg [deg]
     as arrays (headings in [0, 180]), heading [rad], and the speed [m/s] from speed or froude Fn = U / sqrt(g L)."""
     import numpy as np
     from .errors import InvalidArgument
 
-    if (offsets_table is None) == (wigley is None):
-        raise InvalidArgument("give exactly one of offsets_table (a path) and wigley = (L [m], B [m], T [m])")
+    if sum(h is not None for h in (offsets_table, wigley, parametric)) != 1:
+        raise InvalidArgument("give exactly one of offsets_table (a path), wigley = (L [m], B [m], T [m]) and parametric (a dict of "
+                              "parametric_hull's particulars)")
     if speed is not None and froude is not None:
         raise InvalidArgument("give either speed [m/s] or froude [-], not both")
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
@@ -111,6 +112,8 @@ def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, 
     heading = np.radians(headings_deg)
     if offsets_table is not None:
         length = float(np.ptp(_compiled.offsets_table_hydrostatics(str(offsets_table), rho)["station_x_m"]))
+    elif parametric is not None:
+        length = float(parametric["length"])
     else:
         length = float(wigley[0])
     if froude is not None:
@@ -121,13 +124,15 @@ def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, 
     return omega, headings_deg, heading, speed
 
 
-def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(0, 181, 15)), speed=None, froude=None,
+def motions(offsets_table=None, *, wigley=None, parametric=None, omega, headings_deg=tuple(range(0, 181, 15)), speed=None, froude=None,
             stations=21, points=20, gyradius=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32):
     """Heave and pitch RAOs of a hull at forward speed by the strip theory of Salvesen, Tuck & Faltinsen (1970), deep
     water, as an xarray.Dataset over (omega, heading).
 
     The hull is exactly one of: `offsets_table`, a path to HULL.csv (header `x [m],z [m],y [m]`, x forward); `wigley` =
-    (L [m], B [m], T [m]) on `stations` (odd) stations of `points` offsets. omega: WAVE frequencies [rad/s] > 0 (not
+    (L [m], B [m], T [m]) on `stations` (odd) stations of `points` offsets; `parametric`, a dict of parametric_hull()'s
+    particulars (length, beam, draft [m], cb, cw, cm [-], lcb [m], optional parallel_middle_body [-], stations,
+    points). omega: WAVE frequencies [rad/s] > 0 (not
     encounter). headings_deg: relative headings [deg] in [0, 180], 0 = head seas, 180 = following seas. speed: U [m/s]
     >= 0, or froude: Fn = U / sqrt(g L) [-] (L between the end stations); default 0. gyradius: pitch radius of gyration
     about the centre of gravity [m] (default 0.25 L). vcg: height of the centre of gravity above the still water line
@@ -146,12 +151,14 @@ def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(
     import xarray as xr
     from .errors import InvalidArgument
 
-    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho)
+    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric)
     gyr = 0.0 if gyradius is None else float(gyradius)
     if gyradius is not None and not gyr > 0.0:
         raise InvalidArgument(f"gyradius [m] must be > 0, got {gyradius}")
     if offsets_table is not None:
         r = _compiled.offsets_table_motions(str(offsets_table), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels))
+    elif parametric is not None:
+        r = _compiled.parametric_motions(dict(parametric), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels))
     else:
         r = _compiled.wigley_motions(float(wigley[0]), float(wigley[1]), float(wigley[2]), int(stations), int(points), omega, heading,
                                      speed, gyr, float(vcg), g, rho, int(min_panels))
@@ -167,16 +174,18 @@ def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def loads(offsets_table=None, *, wigley=None, omega, headings_deg=(0.0, 90.0, 180.0), speed=None, froude=None, stations=21,
+def loads(offsets_table=None, *, wigley=None, parametric=None, omega, headings_deg=(0.0, 90.0, 180.0), speed=None, froude=None, stations=21,
           points=20, mass_per_length=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32):
     """Vertical wave shear force and bending moment along the hull by STF strip theory (Salvesen, Tuck & Faltinsen 1970,
     sec. 6; docs/theory/strip_theory.md "Loads"), and the still-water loads, as an xarray.Dataset over (omega,
     heading, x).
 
-    Hull, omega [rad/s] (wave frequencies), headings_deg [deg] (0 = head seas), speed [m/s] or froude [-], vcg [m],
-    g [m/s^2], rho [kg/m^3], min_panels [-] as in motions(). mass_per_length: the mass per unit length [kg/m] at each
-    hull station (None: rho S(x), weight = buoyancy at every station); its mass must equal the displacement and its LCG
-    the LCB within 0.5 % (of L for LCG), else nami.InvalidArgument. The motions use its mass matrix about x_G = LCB.
+    Hull (offsets_table, wigley or parametric), omega [rad/s] (wave frequencies), headings_deg [deg] (0 = head
+    seas), speed [m/s] or froude [-], vcg [m], g [m/s^2], rho [kg/m^3], min_panels [-] as in motions().
+    mass_per_length: the mass per unit length [kg/m] at each hull station (None: rho S(x), weight = buoyancy at every
+    station); its mass must equal the displacement and its LCG the LCB within 0.5 % (of L for LCG), else
+    nami.InvalidArgument; fukuda_weights() makes one from Fukuda's Table 2 description. The motions use its mass
+    matrix about x_G = LCB.
 
     Variables: shear [N/m] (the net upward external force on the part aft of x, per metre of wave amplitude),
     moment [N m/m] (HOGGING positive), complex in Re{X exp(-i omega t)} relative to the wave elevation at x_G; heave
@@ -186,10 +195,12 @@ def loads(offsets_table=None, *, wigley=None, omega, headings_deg=(0.0, 90.0, 18
     import numpy as np
     import xarray as xr
 
-    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho)
+    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric)
     mass = None if mass_per_length is None else np.asarray(mass_per_length, dtype=float)
     if offsets_table is not None:
         r = _compiled.offsets_table_loads(str(offsets_table), omega, heading, speed, float(vcg), g, rho, int(min_panels), mass)
+    elif parametric is not None:
+        r = _compiled.parametric_loads(dict(parametric), omega, heading, speed, float(vcg), g, rho, int(min_panels), mass)
     else:
         r = _compiled.wigley_loads(float(wigley[0]), float(wigley[1]), float(wigley[2]), int(stations), int(points), omega, heading,
                                    speed, float(vcg), g, rho, int(min_panels), mass)
@@ -208,4 +219,50 @@ def loads(offsets_table=None, *, wigley=None, omega, headings_deg=(0.0, 90.0, 18
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-__all__ = ["section", "hydrostatics", "motions", "loads", "lewis_offsets", "lewis_heave_added_mass_infinite", "ursell_semicircle", "read_section_offsets"]
+def parametric_hull(length, beam, draft, cb, cw, cm, lcb, *, parallel_middle_body=0.0, stations=21, points=24, rho=1025.0):
+    """A hull generated from its main particulars (docs/theory/parametric_hull.md).
+
+    length: between perpendiculars L [m]; beam B [m]; draft T [m]; cb = V / (L B T) [-], in (cm (1 + p) / 2, cm);
+    cw = A_WP / (L B) [-], in (cb, 1); cm = A_mid / (B T) [-], in (0, 1]; lcb: centre of buoyancy forward of midship
+    [m]; parallel_middle_body p: fraction of L [-] in [0, 0.8]; stations: odd, >= 5, equally spaced from AP
+    (x = -L/2) to FP (x = +L/2) [-]; points: offsets per Lewis section [-]; rho [kg/m^3] for the hydrostatics.
+
+    Sectional-area curve Cm B T (1 - t^n) per half (t from the end of the parallel middle body to the perpendicular),
+    its two exponents solved on the stations' Simpson rule for Cb and LCB; waterline (B/2)(1 - t^(kappa n)), kappa
+    for Cw; Lewis sections of each station's breadth, draft and area (two-segment chine sections where the Lewis form
+    is invalid). Returns a dict: station_x_m, sections (a list of (y [m], z [m]) per station, empty at the pointed
+    ends), section_kind ("pointed", "lewis", "chine"), area_coefficient [-], sac_exponent_aft/fore,
+    waterline_exponent_aft/fore [-], hydrostatics (the dict of hydrostatics()). The same particulars as a dict
+    (length, beam, draft, cb, cw, cm, lcb, parallel_middle_body, stations, points) are motions()' and loads()'
+    `parametric`. Bad input raises nami.InvalidArgument (a ValueError) naming the parameter.
+    """
+    particulars = dict(length=float(length), beam=float(beam), draft=float(draft), cb=float(cb), cw=float(cw), cm=float(cm),
+                       lcb=float(lcb), parallel_middle_body=float(parallel_middle_body), stations=int(stations), points=int(points))
+    out = _compiled.parametric_hull(particulars, float(rho))
+    out["particulars"] = particulars
+    return out
+
+
+def fukuda_weights(station_x, *, total_mass, length, after_weight, fore_weight, after_moment, fore_moment, after_second,
+                   fore_second, midship_x=None):
+    """Fukuda's (1966, Table 2) simplified weight description as masses per length [kg/m] at the stations, for
+    loads(mass_per_length=...) (docs/theory/parametric_hull.md, "Weights").
+
+    station_x: hull stations [m], increasing, midship among them; total_mass W [kg]; length L [m] (midship_x [m]
+    default the middle of the stations); after_weight, fore_weight: each body's mass / W [-]; after_moment,
+    fore_moment: first moment about midship / (W L) [-]; after_second, fore_second: second moment about midship /
+    (W L^2) [-]; lever arms positive away from midship on both sides. Each half is a trapezoid from midship matching
+    its three moments; the station values are corrected so that the hull's rule returns them exactly.
+
+    Returns a dict: mass_per_length_kg_m (at the stations), after_extent_m, fore_extent_m, after/fore_at_midship_kg_m,
+    after/fore_at_end_kg_m, mass_kg, lcg_m, second_moment_midship_kg_m2. Bad input raises nami.InvalidArgument.
+    """
+    import numpy as np
+
+    x = np.atleast_1d(np.asarray(station_x, dtype=float))
+    mid = 0.5 * (x[0] + x[-1]) if midship_x is None else float(midship_x)
+    return _compiled.fukuda_mass_per_length(x, float(total_mass), float(length), mid, float(after_weight), float(fore_weight),
+                                            float(after_moment), float(fore_moment), float(after_second), float(fore_second))
+
+
+__all__ = ["section", "hydrostatics", "motions", "loads", "parametric_hull", "fukuda_weights", "lewis_offsets", "lewis_heave_added_mass_infinite", "ursell_semicircle", "read_section_offsets"]

@@ -6,11 +6,14 @@
 
 #include "common.hpp"
 #include "nami/core/environment.hpp"
+#include "nami/core/error.hpp"
 #include "nami/io/section_offsets.hpp"
 #include "nami/ship/hull.hpp"
+#include "nami/ship/parametric_hull.hpp"
 #include "nami/ship/section.hpp"
 #include "nami/ship/strip_theory.hpp"
 #include "nami/ship/ursell_multipole.hpp"
+#include "nami/ship/weight_distribution.hpp"
 
 namespace nami::python {
 
@@ -161,6 +164,29 @@ nb::dict strip_loads(const Hull& hull, nb::handle omega, nb::handle heading, dou
   out["lcb_m"] = sw.lcb;
   return out;
 }
+
+// The particulars of nami.ship.parametric_hull as a dict: length, beam, draft [m], cb, cw, cm [-], lcb [m],
+// parallel_middle_body [-], stations, points.
+ParametricHull parametric_from_dict(const nb::dict& d) {
+  ParametricHullParticulars p;
+  for (auto [key, value] : d) {
+    const auto k = nb::cast<std::string>(key);
+    if (k == "length") p.length = nb::cast<double>(value);
+    else if (k == "beam") p.beam = nb::cast<double>(value);
+    else if (k == "draft") p.draft = nb::cast<double>(value);
+    else if (k == "cb") p.block_coefficient = nb::cast<double>(value);
+    else if (k == "cw") p.waterplane_coefficient = nb::cast<double>(value);
+    else if (k == "cm") p.midship_coefficient = nb::cast<double>(value);
+    else if (k == "lcb") p.lcb = nb::cast<double>(value);
+    else if (k == "parallel_middle_body") p.parallel_middle_body = nb::cast<double>(value);
+    else if (k == "stations") p.stations = nb::cast<int>(value);
+    else if (k == "points") p.points = nb::cast<int>(value);
+    else
+      throw InvalidArgument("parametric hull: unknown particular '" + k +
+                            "' (length, beam, draft, cb, cw, cm, lcb, parallel_middle_body, stations, points)");
+  }
+  return parametric_hull(p);
+}
 }  // namespace bind_ship_helpers
 
 void bind_ship(nb::module_& m) {
@@ -243,6 +269,65 @@ void bind_ship(nb::module_& m) {
          nb::handle mass) { return strip_loads(io::read_hull_offsets(path), omega, heading, speed, vcg, g, rho, min_panels, mass); },
       "path"_a, "omega"_a, "heading"_a, "speed"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "mass_per_length"_a.none(),
       "Wave and still-water loads along the hull of an offsets table (see nami.ship.loads).");
+  m.def(
+      "parametric_hull",
+      [](const nb::dict& particulars, double rho) {
+        const auto p = parametric_from_dict(particulars);
+        nb::dict d;
+        std::vector<std::string> kinds;
+        for (auto k : p.kind) kinds.emplace_back(to_string(k));
+        nb::list sections;
+        for (const auto& s : p.hull.sections) sections.append(offsets_tuple(s));
+        d["station_x_m"] = to_numpy(p.hull.x);
+        d["sections"] = sections;
+        d["section_kind"] = kinds;
+        d["area_coefficient"] = to_numpy(p.area_coefficient);
+        d["sac_exponent_aft"] = p.sac_exponent_aft;
+        d["sac_exponent_fore"] = p.sac_exponent_fore;
+        d["waterline_exponent_aft"] = p.waterline_exponent_aft;
+        d["waterline_exponent_fore"] = p.waterline_exponent_fore;
+        d["hydrostatics"] = hydrostatics_dict(p.hull, rho);
+        return d;
+      },
+      "particulars"_a, "rho"_a = sea_water_density, "The parametric hull (see nami.ship.parametric_hull): dict.");
+  m.def(
+      "parametric_motions",
+      [](const nb::dict& particulars, nb::handle omega, nb::handle heading, double speed, double gyradius, double vcg, double g, double rho,
+         int min_panels) {
+        return strip_motions(parametric_from_dict(particulars).hull, omega, heading, speed, gyradius, vcg, g, rho, min_panels);
+      },
+      "particulars"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a,
+      "STF strip theory for the parametric hull: dict of arrays [omega][heading] (see nami.ship.motions).");
+  m.def(
+      "parametric_loads",
+      [](const nb::dict& particulars, nb::handle omega, nb::handle heading, double speed, double vcg, double g, double rho, int min_panels,
+         nb::handle mass) {
+        return strip_loads(parametric_from_dict(particulars).hull, omega, heading, speed, vcg, g, rho, min_panels, mass);
+      },
+      "particulars"_a, "omega"_a, "heading"_a, "speed"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "mass_per_length"_a.none(),
+      "Wave and still-water loads along the parametric hull (see nami.ship.loads).");
+  m.def(
+      "fukuda_mass_per_length",
+      [](nb::handle station_x, double total_mass, double length, double midship_x, double after_weight, double fore_weight,
+         double after_moment, double fore_moment, double after_second, double fore_second) {
+        const auto w = FukudaWeights::from_fractions(total_mass, length, after_weight, fore_weight, after_moment, fore_moment,
+                                                     after_second, fore_second);
+        const auto dist = fukuda_weight_distribution(w, length, midship_x);
+        nb::dict d;
+        d["mass_per_length_kg_m"] = to_numpy(station_masses(dist, w, to_vector(station_x)));
+        d["after_extent_m"] = dist.after.extent;
+        d["fore_extent_m"] = dist.fore.extent;
+        d["after_at_midship_kg_m"] = dist.after.at_midship;
+        d["after_at_end_kg_m"] = dist.after.at_end();
+        d["fore_at_midship_kg_m"] = dist.fore.at_midship;
+        d["fore_at_end_kg_m"] = dist.fore.at_end();
+        d["mass_kg"] = dist.mass();
+        d["lcg_m"] = dist.lcg();
+        d["second_moment_midship_kg_m2"] = dist.second_moment_midship();
+        return d;
+      },
+      "station_x"_a, "total_mass"_a, "length"_a, "midship_x"_a, "after_weight"_a, "fore_weight"_a, "after_moment"_a, "fore_moment"_a,
+      "after_second"_a, "fore_second"_a, "Fukuda's (1966 Table 2) weights as masses per length at the stations (see nami.ship.fukuda_weights).");
   m.def(
       "read_section_offsets", [](const std::string& path) { return offsets_tuple(io::read_section_offsets(path)); }, "path"_a,
       "Reads SECTION.csv (header `y [m],z [m]`, keel to waterline): (y [m], z [m]).");

@@ -46,6 +46,16 @@ double integrate_over_stations(std::span<const double> x, std::span<const double
   return integrate_stations(x, f);
 }
 
+std::vector<double> station_weights(std::span<const double> x) {
+  std::vector<double> w(x.size()), unit(x.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    unit[i] = 1.0;
+    w[i] = integrate_over_stations(x, unit);
+    unit[i] = 0.0;
+  }
+  return w;
+}
+
 void Hull::validate() const {
   check::same_size(x.size(), sections.size(), "hull stations x", "hull sections");
   if (x.size() < 3) check::fail("hull stations", "-", ">= 3", static_cast<double>(x.size()));

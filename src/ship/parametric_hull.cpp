@@ -30,17 +30,6 @@ double exponent_of_area(double area, double p) {
   return r / (1.0 - r);
 }
 
-// The weights of the hull's integration rule (integrate_over_stations is linear in f).
-std::vector<double> rule_weights(const std::vector<double>& x) {
-  std::vector<double> w(x.size()), e(x.size(), 0.0);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    e[i] = 1.0;
-    w[i] = integrate_over_stations(x, e);
-    e[i] = 0.0;
-  }
-  return w;
-}
-
 // Area of the mirrored section below the waterline from the starboard offsets: 2 int y dz along the polyline.
 double polyline_area(const std::vector<double>& y, const std::vector<double>& z) {
   double sum = 0.0;
@@ -95,7 +84,7 @@ ParametricHull parametric_hull(const ParametricHullParticulars& q) {
   ParametricHull out;
   const int N = q.stations;
   for (int i = 0; i < N; ++i) out.hull.x.push_back(L * (-0.5 + static_cast<double>(i) / (N - 1)));
-  const std::vector<double> w = rule_weights(out.hull.x);
+  const std::vector<double> w = station_weights(out.hull.x);
   const double Cp = Cb / Cm, c = lcb / (0.5 * L);  // targets in s units: mean of a over [-1, 1], centroid
 
   // 1. Closed-form start: half areas A_a + A_f = 2 Cp, moments M_f - M_a = 2 Cp c; bisection on A_f.

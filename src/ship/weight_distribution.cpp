@@ -96,13 +96,7 @@ std::vector<double> station_masses(const WeightDistribution& d, const FukudaWeig
     if (std::abs(x[i] - d.midship_x) <= 1e-9 * span) mid = i;
   if (mid == n || mid == 0 || mid + 1 == n)
     check::fail("midship x", "m", "an interior station (the halves meet there)", d.midship_x);
-  // The rule's weights (integrate_over_stations is linear).
-  std::vector<double> rule(n), e(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    e[i] = 1.0;
-    rule[i] = integrate_over_stations(x, e);
-    e[i] = 0.0;
-  }
+  const std::vector<double> rule = station_weights(x);
   std::vector<double> out(n, 0.0);
   double limit[2] = {0.0, 0.0};  // the corrected limits at midship of the after and fore halves
   for (int side = 0; side < 2; ++side) {

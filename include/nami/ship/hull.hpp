@@ -25,6 +25,8 @@ Hull wigley_hull(double length, double beam, double draft, int stations, int poi
 /// Integral over x of f sampled at the stations x [m]: Simpson's rule when they are equally spaced and odd in number,
 /// otherwise the trapezoid rule (the rule hull_hydrostatics uses). Sizes equal, at least 2 points.
 double integrate_over_stations(std::span<const double> x, std::span<const double> f);
+/// The weights w_i of that rule at the stations x [m]: integrate_over_stations(x, f) = sum w_i f_i [m].
+std::vector<double> station_weights(std::span<const double> x);
 
 /// Hydrostatics of the hull upright at the still water line z = 0 [SI].
 struct HullHydrostatics {

@@ -3,12 +3,14 @@
 // table's weights and moments; the weight against the parametric hull's displacement and LCG against LCB.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "nami/core/error.hpp"
 #include "nami/ship/hull.hpp"
 #include "nami/ship/parametric_hull.hpp"
+#include "nami/ship/strip_theory.hpp"
 #include "nami/ship/weight_distribution.hpp"
 
 namespace test_weight_distribution {
@@ -83,6 +85,41 @@ TEST(WeightDistribution, StationMassesCarryTheMomentsOnTheHullsRule) {
   const auto h = hull_hydrostatics(ship.hull, 1025.0);
   EXPECT_NEAR(W / h.displacement, 1.0, 2e-4);
   EXPECT_NEAR(d.lcg() / L, h.lcb / L, 1e-12);
+}
+
+TEST(WeightDistribution, CargoShipMidshipBendingMomentInHeadSeas) {
+  // The pipeline of bench/fukuda_ships.py, coarse (13 stations, 16 panels, 8 wavelengths, head seas, Fn 0.15).
+  // Physical checks: a wave much longer than the ship heaves it bodily (the midship moment tends to 0 as
+  // sqrt(L/lambda) -> 0), and the moment is largest for a wave about as long as the ship.
+  ParametricHullParticulars p;
+  p.length = 150.0, p.beam = 150.0 / 7.0, p.draft = 150.0 / 17.5;
+  p.block_coefficient = 0.700, p.waterplane_coefficient = 0.787, p.midship_coefficient = 0.986, p.lcb = 0.005 * 150.0;
+  p.stations = 13;
+  const auto ship = parametric_hull(p);
+  const nami::Environment env{9.80665, 1025.0, nami::infinite_depth};
+  const auto w = cargo_weights();
+  const auto m = station_masses(fukuda_weight_distribution(w, p.length), w, ship.hull.x);
+  StripTheoryOptions o;
+  o.speed = 0.15 * std::sqrt(env.g * p.length);
+  o.section.min_panels = 16;
+  o.threads = 1;
+  o.section_points_per_octave = 0.0;  // 8 frequencies: solved directly
+  const StripTheory strip(ship.hull, env, o);
+  const double sqrt_l_lambda[] = {0.05, 0.4, 0.7, 0.85, 1.0, 1.15, 1.4, 2.0};
+  std::vector<double> omega;
+  for (double r : sqrt_l_lambda) omega.push_back(r * std::sqrt(2.0 * 3.141592653589793 * env.g / p.length));
+  const std::vector<double> head{0.0};
+  const auto loads = strip.loads(m, omega, head);
+  const std::size_t mid = ship.hull.x.size() / 2;
+  const double scale = env.rho * env.g * p.length * p.length * p.beam;
+  std::vector<double> m0;
+  for (const auto& l : loads) m0.push_back(std::abs(l.moment[mid]) / scale);
+  const auto peak = std::max_element(m0.begin(), m0.end()) - m0.begin();
+  EXPECT_LT(m0[0], 0.02 * m0[peak]);
+  EXPECT_GE(sqrt_l_lambda[peak], 0.7);
+  EXPECT_LE(sqrt_l_lambda[peak], 1.4);
+  EXPECT_GT(m0[peak], 0.005);  // the order of Fig. 4's axis
+  EXPECT_LT(m0[peak], 0.05);
 }
 
 void expect_invalid(const FukudaWeights& w, const std::string& name) {
