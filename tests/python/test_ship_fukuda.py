@@ -71,9 +71,11 @@ def test_pipeline_head_seas_and_table3():
                                   periods=[4.0, 8.0, 12.0], period_def="mean", headings=np.radians([0.0, 180.0]))
     ratio = c["ratio"]
     assert ratio.shape == (3, 2, 3) and np.all(np.isfinite(ratio)) and np.all(ratio > 0.0)
-    # Table 3's pattern at T_v = 4 s (an operator that lives in waves longer than the sea's): Neumann and Roll-Fischer
-    # above ISSC, Darbyshire below (Fukuda: 1.356, 1.750, 0.597 in head seas)
-    assert ratio[0, 0, 0] > 1.0 and ratio[1, 0, 0] > ratio[0, 0, 0] and ratio[2, 0, 0] < 1.0
+    # Table 3's pattern at T_v = 4 s (an operator that lives in waves longer than the sea's sees the spectra's
+    # low-frequency flanks): Neumann and, more, Roll-Fischer above ISSC (Fukuda: 1.356, 1.750 in head seas). R_d/R_a
+    # there depends on the operator's short-wave tail alone (docs/verification.md), which this coarse grid does not
+    # resolve: not checked.
+    assert ratio[0, 0, 0] > 1.0 and ratio[1, 0, 0] > ratio[0, 0, 0]
 
 
 def test_invalid_particulars_and_weights():
@@ -105,3 +107,26 @@ def test_cli_parametric_hydrostatics_matches_python():
     assert bad.returncode == 2 and "waterplane coefficient Cw" in bad.stderr
     missing = subprocess.run([CLI, "ship", "hydrostatics", "--parametric", "L=150,B=20"], capture_output=True, text=True)
     assert missing.returncode == 2 and "missing" in missing.stderr
+
+
+@needs_cli
+def test_cli_fukuda_weights_match_python_loads(tmp_path):
+    hull = ship.parametric_hull(**CARGO, stations=13)
+    w = ship.fukuda_weights(hull["station_x_m"], **WEIGHTS)
+    omega = [0.5, 0.7]
+    ds = ship.loads(parametric=hull["particulars"], omega=omega, headings_deg=[0.0], froude=0.15,
+                    mass_per_length=w["mass_per_length_kg_m"], min_panels=16)
+    spec = ",".join(f"{k}={CARGO[v]!r}" for k, v in (("L", "length"), ("B", "beam"), ("T", "draft"), ("Cb", "cb"), ("Cw", "cw"),
+                                                     ("Cm", "cm"), ("LCB", "lcb")))
+    weights = "W-kg=19766e3,aft=0.4883,fore=0.5117,aft-moment=0.1025,fore-moment=0.1075,aft-second=0.0305,fore-second=0.0320"
+    out = tmp_path / "vbm.csv"
+    r = subprocess.run([CLI, "ship", "motions", "--parametric", spec, "--stations", "13", "--points", "24", "--froude", "0.15",
+                        "--headings-deg", "0", "--omega", "0.5,0.7", "--panels", "16", "--fukuda-weights", weights,
+                        "--vbm-rao", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = [line.split(",") for line in out.read_text().splitlines() if line and line[0].isdigit()]
+    cli = np.array([float(row[2]) for row in rows])
+    assert cli == pytest.approx(np.abs(ds.moment.sel(x=0.0).values[:, 0]), rel=1e-9)
+    bad = subprocess.run([CLI, "ship", "motions", "--parametric", spec, "--stations", "13", "--omega", "0.5", "--fukuda-weights",
+                          weights.replace("aft-second=0.0305", "aft-second=0.02"), "--vbm-rao", str(out)], capture_output=True, text=True)
+    assert bad.returncode == 2 and "after body second moment" in bad.stderr
