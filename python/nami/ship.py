@@ -113,7 +113,7 @@ def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, 
     if offsets_table is not None:
         length = float(np.ptp(_compiled.offsets_table_hydrostatics(str(offsets_table), rho)["station_x_m"]))
     elif parametric is not None:
-        length = float(parametric["length"])
+        length = float(dict(parametric).get("length", math.nan))  # a missing length: the compiled check names it
     else:
         length = float(wigley[0])
     if froude is not None:

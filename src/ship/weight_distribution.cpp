@@ -122,6 +122,10 @@ std::vector<double> station_masses(const WeightDistribution& d, const FukudaWeig
       }
     });
     const Eigen::Vector3d c = A.fullPivLu().solve(rhs);
+    const Eigen::Vector3d miss = A * c - rhs;
+    if (!(std::abs(miss(0)) <= 1e-9 * target[0] && std::abs(miss(1)) <= 1e-9 * target[1] && std::abs(miss(2)) <= 1e-9 * target[2]))
+      throw InvalidArgument(std::string(side == 0 ? "after" : "fore") + " body: too few stations carry weight (" + std::to_string(n) +
+                            " stations) to hold its three moments on the hull's rule");
     visit([&](std::size_t i, double s, double m, double) {
       const double corrected = m * (1.0 + c(0) + c(1) * s + c(2) * s * s);
       if (!(corrected >= 0.0))

@@ -87,6 +87,8 @@ def test_invalid_particulars_and_weights():
         ship.parametric_hull(**{**CARGO, "lcb": float("nan")})
     with pytest.raises(ValueError, match="unknown particular"):
         ship.motions(parametric={**CARGO, "depth": 3.0}, omega=[0.5])
+    with pytest.raises(nami.InvalidArgument, match="length L"):
+        ship.motions(parametric={k: v for k, v in CARGO.items() if k != "length"}, omega=[0.5], froude=0.15)
     x = ship.parametric_hull(**CARGO)["station_x_m"]
     with pytest.raises(nami.InvalidArgument, match="after body second moment"):
         ship.fukuda_weights(x, **{**WEIGHTS, "after_second": 0.02})

@@ -147,6 +147,8 @@ TEST(WeightDistribution, InvalidWeights) {
   const auto d = fukuda_weight_distribution(cargo_weights(), 150.0);
   const std::vector<double> no_midship{-75.0, -25.0, 25.0, 75.0};
   EXPECT_THROW((void)station_masses(d, cargo_weights(), no_midship), nami::InvalidArgument);
+  const std::vector<double> five{-75.0, -37.5, 0.0, 37.5, 75.0};  // two stations per half carry weight: 3 moments cannot be held
+  EXPECT_THROW((void)station_masses(d, cargo_weights(), five), nami::InvalidArgument);
 }
 
 }  // namespace test_weight_distribution
