@@ -10,6 +10,10 @@ target_link_libraries(nami
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus netCDF::netcdf ZLIB::ZLIB
           $<BUILD_INTERFACE:nami_compile_options>)
+if(NAMI_HAVE_LAPACK)
+  target_link_libraries(nami PRIVATE LAPACK::LAPACK)
+  target_compile_definitions(nami PRIVATE NAMI_HAVE_LAPACK=1)
+endif()
 set_target_properties(nami PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME nami)
 nami_unity_build(nami)
 

@@ -16,7 +16,7 @@
 
 namespace nami::bem {
 
-namespace {
+namespace deep_water_green {
 
 constexpr double near_radius = 2.0;   // rho below: the exact representation
 constexpr double far_radius = 28.0;   // rho above: the far-field expansion
@@ -302,9 +302,10 @@ void check_arguments(double X, double Y) {
                           "of the free-surface Green function), got X = 0, Y = 0");
 }
 
-}  // namespace
+}  // namespace deep_water_green
 
 DeepWaterIntegral deep_water_integral_exact(double X, double Y) {
+  using namespace deep_water_green;
   check_arguments(X, Y);
   const double V = -Y;
   const auto r = real_part_exact(X, V);
@@ -312,6 +313,7 @@ DeepWaterIntegral deep_water_integral_exact(double X, double Y) {
 }
 
 DeepWaterIntegral deep_water_integral(double X, double Y) {
+  using namespace deep_water_green;
   check_arguments(X, Y);
   const double V = -Y;
   const double rho = std::sqrt(X * X + V * V);  // X, V finite and >= 0 (checked): no overflow concern below 1e150
@@ -371,10 +373,15 @@ DeepWaterIntegral deep_water_integral(double X, double Y) {
 
 DeepWaterGreenFunction::DeepWaterGreenFunction(double omega, double g)
     : omega_(check::positive(omega, "omega", "rad/s")), nu_(omega * omega / check::positive(g, "g", "m/s^2")) {
-  tables();
+  deep_water_green::tables();
 }
 
 WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
+  const auto both = wave_part_pair(x, xi);
+  return {both.value, both.gradient};
+}
+
+WavePartPair DeepWaterGreenFunction::wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
   if (!(x.z() <= 0.0) || !(xi.z() <= 0.0) || !x.allFinite() || !xi.allFinite())
     throw InvalidArgument("x and xi [m] must be finite points in the fluid (z <= 0), got x.z = " +
                           check::format_number(x.z()) + ", xi.z = " + check::format_number(xi.z()));
@@ -385,11 +392,13 @@ WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen
     throw InvalidArgument("x and xi [m] must not coincide on the free surface z = 0 (the logarithmic "
                           "singularity of G_wave), got both at z = 0 and R = 0");
   const auto f = deep_water_integral(X, Y);
-  WavePart w;
+  WavePartPair w;
   w.value = 2.0 * nu_ * f.value;
   const double scale = 2.0 * nu_ * nu_;
   const std::complex<double> horizontal = R > 0.0 ? scale * f.d_dX / R : std::complex<double>(0.0);
-  w.gradient << horizontal * dx, horizontal * dy, scale * f.d_dY;
+  const std::complex<double> vertical = scale * f.d_dY;
+  w.gradient << horizontal * dx, horizontal * dy, vertical;
+  w.source_gradient << -horizontal * dx, -horizontal * dy, vertical;
   return w;
 }
 
@@ -397,6 +406,7 @@ WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen
 
 namespace nami::bem::detail {
 void bessel_j01(double x, double& j0, double& j1) {
+  using namespace nami::bem::deep_water_green;
   if (x <= 28.0) {
     tables().bessel(x, j0, j1);
     return;

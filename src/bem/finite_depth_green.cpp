@@ -22,14 +22,14 @@ namespace finite_depth_green {
 
 constexpr int evanescent_count = 80;  // enough for K0(k_m R) < 1e-15 down to R = 0.5 h
 
-// N(k) and dN/dz of the integrand N / Delta (header), all exponents <= 0.
+// N(k), dN/dz and dN/dzeta of the integrand N / Delta (header), all exponents <= 0.
 struct Numerator {
-  double n, n_z;
+  double n, n_z, n_zeta;
 };
 inline Numerator numerator(double k, double nu, double h, double z, double zeta) {
   const double a = std::exp(k * (z + zeta)), b = std::exp(k * (z - zeta - 2.0 * h)),
                c = std::exp(k * (zeta - z - 2.0 * h)), d = std::exp(-k * (z + zeta + 4.0 * h));
-  return {(k + nu) * (a + b + c + d), k * (k + nu) * (a + b - c - d)};
+  return {(k + nu) * (a + b + c + d), k * (k + nu) * (a + b - c - d), k * (k + nu) * (a - b + c - d)};
 }
 
 // Delta'(k0) = 1 - e^{-2 k0 h} + 2 h (k0 + nu) e^{-2 k0 h}.
@@ -262,6 +262,19 @@ WavePart FiniteDepthGreenFunction::wave_part(const Eigen::Vector3d& x, const Eig
 
 WavePart FiniteDepthGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi,
                                              FiniteDepthMethod method) const {
+  return evaluate(x, xi, method, nullptr);
+}
+
+WavePartPair FiniteDepthGreenFunction::wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
+  WavePartPair out;
+  const WavePart w = evaluate(x, xi, FiniteDepthMethod::automatic, &out.source_gradient);
+  out.value = w.value;
+  out.gradient = w.gradient;
+  return out;
+}
+
+WavePart FiniteDepthGreenFunction::evaluate(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, FiniteDepthMethod method,
+                                            Eigen::Vector3cd* source_gradient) const {
   using namespace finite_depth_green;
   check_points(x, xi, h_);
   const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
@@ -274,7 +287,7 @@ WavePart FiniteDepthGreenFunction::wave_part(const Eigen::Vector3d& x, const Eig
                           check::format_number(R));
   if (method == FiniteDepthMethod::john_series) {
     if (!(R > 0.0)) throw InvalidArgument("R [m] must be > 0 for John's series, got " + check::format_number(R));
-    return john_series(R, dx, dy, x.z(), xi.z());
+    return john_series(R, dx, dy, x.z(), xi.z(), source_gradient);
   }
   if (R == 0.0 && x.z() == 0.0 && xi.z() == 0.0)
     throw InvalidArgument("x and xi [m] must not coincide on the free surface z = 0 (the logarithmic "
@@ -282,21 +295,24 @@ WavePart FiniteDepthGreenFunction::wave_part(const Eigen::Vector3d& x, const Eig
   if (R == 0.0 && x.z() == -h_ && xi.z() == -h_)
     throw InvalidArgument("x and xi [m] must not coincide on the seabed z = -h (the singularity of the "
                           "seabed image 1/r2), got both at z = -h and R = 0");
-  if (method == FiniteDepthMethod::tabulated) return tabulated(R, dx, dy, x.z(), xi.z());
+  if (method == FiniteDepthMethod::tabulated) return tabulated(R, dx, dy, x.z(), xi.z(), source_gradient);
+  if (source_gradient) *source_gradient = integral(R, -dx, -dy, xi.z(), x.z()).gradient;  // reciprocity
   return integral(R, dx, dy, x.z(), xi.z());
 }
 
-WavePart FiniteDepthGreenFunction::john_series(double R, double dx, double dy, double z, double zeta) const {
+WavePart FiniteDepthGreenFunction::john_series(double R, double dx, double dy, double z, double zeta,
+                                               Eigen::Vector3cd* source_gradient) const {
   using namespace finite_depth_green;
   const double h = h_, nu = nu_, k0 = k0_;
   // Propagating mode: 2 pi C0 cosh k0(z+h) cosh k0(zeta+h) = pi N(k0) / Delta'(k0) (no overflow at large k0 h).
   const auto n0 = numerator(k0, nu, h, z, zeta);
   const double dp = delta_prime(k0, nu, h);
-  const double a0 = pi * n0.n / dp, a0_z = pi * n0.n_z / dp;
+  const double a0 = pi * n0.n / dp, a0_z = pi * n0.n_z / dp, a0_zeta = pi * n0.n_zeta / dp;
   const auto b = detail::bessel_any(k0 * R);
   std::complex<double> value{-a0 * b.y0, a0 * b.j0};
   std::complex<double> d_dR{a0 * k0 * b.y1, -a0 * k0 * b.j1};
   std::complex<double> d_dz{-a0_z * b.y0, a0_z * b.j0};
+  std::complex<double> d_dzeta{-a0_zeta * b.y0, a0_zeta * b.j0};
   // Evanescent modes: 4 C_m cos k_m(z+h) cos k_m(zeta+h) K0(k_m R), until K0 is negligible.
   for (double km : evanescent_) {
     const double arg = km * R;
@@ -307,6 +323,7 @@ WavePart FiniteDepthGreenFunction::john_series(double R, double dx, double dy, d
     value += cm * cz * czeta * k0m;
     d_dR += -cm * cz * czeta * km * k1m;
     d_dz += -cm * km * std::sin(km * (z + h)) * czeta * k0m;
+    if (source_gradient) d_dzeta += -cm * km * cz * std::sin(km * (zeta + h)) * k0m;
   }
   if (evanescent_.back() * R <= 40.0)
     throw NumericalError("John's series needs more than " + std::to_string(evanescent_count) +
@@ -318,6 +335,7 @@ WavePart FiniteDepthGreenFunction::john_series(double R, double dx, double dy, d
   w.value = value - 1.0 / r - 1.0 / r1;
   const std::complex<double> radial = d_dR + R / (r * r * r) + R / (r1 * r1 * r1);  // d/dR
   w.gradient << radial * (dx / R), radial * (dy / R), d_dz + dz / (r * r * r) + sz / (r1 * r1 * r1);
+  if (source_gradient) *source_gradient << -radial * (dx / R), -radial * (dy / R), d_dzeta - dz / (r * r * r) + sz / (r1 * r1 * r1);
   return w;
 }
 
@@ -325,14 +343,14 @@ WavePart FiniteDepthGreenFunction::john_series(double R, double dx, double dy, d
 // methods share. Adds the real parts to value, d_dR, d_dz; returns c0 = N(k0) / Delta'(k0) and its z-derivative.
 namespace finite_depth_green {
 struct Common {
-  double value, d_dR, d_dz;  // real parts so far
-  double c0, c0_z;           // residue at k0 [1/m^0], d/dz
+  double value, d_dR, d_dz;  // real parts so far (d_dz: also d/dzeta, the terms so far depend on z + zeta)
+  double c0, c0_z, c0_zeta;  // residue at k0 [1/m^0], d/dz, d/dzeta
 };
 Common common_terms(double R, double z, double zeta, double h, double nu, double k0) {
   const double Y = z + zeta;
   // The deep-water function at nu (its real part) carries the free-surface logarithm.
   const auto deep = deep_water_integral(nu * R, nu * Y);
-  Common c{2.0 * nu * deep.value.real(), 2.0 * nu * nu * deep.d_dX.real(), 2.0 * nu * nu * deep.d_dY.real(), 0.0, 0.0};
+  Common c{2.0 * nu * deep.value.real(), 2.0 * nu * nu * deep.d_dX.real(), 2.0 * nu * nu * deep.d_dY.real(), 0.0, 0.0, 0.0};
   // Seabed image.
   const double s2 = z + zeta + 2.0 * h;
   const double r2 = std::sqrt(R * R + s2 * s2);
@@ -344,11 +362,14 @@ Common common_terms(double R, double z, double zeta, double h, double nu, double
   const double dp = delta_prime(k0, nu, h);
   c.c0 = n0.n / dp;
   c.c0_z = n0.n_z / dp;
+  c.c0_zeta = n0.n_zeta / dp;
   return c;
 }
 
-// G_wave from the real parts and i pi c0 J0(k0 R) (John's residue term).
-WavePart assemble(const Common& c, double R, double dx, double dy, double k0) {
+// G_wave from the real parts and i pi c0 J0(k0 R) (John's residue term); with source_gradient, grad_xi from
+// d_dzeta (the real part's zeta-derivative).
+WavePart assemble(const Common& c, double R, double dx, double dy, double k0, Eigen::Vector3cd* source_gradient = nullptr,
+                  double d_dzeta = 0.0) {
   double j0, j1;
   detail::bessel_j01(k0 * R, j0, j1);
   WavePart out;
@@ -356,6 +377,7 @@ WavePart assemble(const Common& c, double R, double dx, double dy, double k0) {
   const std::complex<double> radial{c.d_dR, -pi * c.c0 * k0 * j1};
   const std::complex<double> horizontal = R > 0.0 ? radial / R : std::complex<double>(0.0);
   out.gradient << horizontal * dx, horizontal * dy, std::complex<double>{c.d_dz, pi * c.c0_z * j0};
+  if (source_gradient) *source_gradient << -horizontal * dx, -horizontal * dy, std::complex<double>{d_dzeta, pi * c.c0_zeta * j0};
   return out;
 }
 }  // namespace finite_depth_green
@@ -406,7 +428,8 @@ WavePart FiniteDepthGreenFunction::integral(double R, double dx, double dy, doub
   return assemble(c, R, dx, dy, k0);
 }
 
-WavePart FiniteDepthGreenFunction::tabulated(double R, double dx, double dy, double z, double zeta) const {
+WavePart FiniteDepthGreenFunction::tabulated(double R, double dx, double dy, double z, double zeta,
+                                             Eigen::Vector3cd* source_gradient) const {
   using namespace finite_depth_green;
   const double h = h_;
   auto c = common_terms(R, z, zeta, h, nu_, k0_);
@@ -417,8 +440,10 @@ WavePart FiniteDepthGreenFunction::tabulated(double R, double dx, double dy, dou
   const auto b4 = tables_->b(R, 4.0 * h + (z + zeta));
   c.value += a.f + b2.f + b3.f + b4.f;
   c.d_dR += a.f_R + b2.f_R + b3.f_R + b4.f_R;
+  // d/dzeta: the same tables with z and zeta exchanged (dv/dzeta = +1, -1, +1, -1).
+  const double d_dzeta = c.d_dz + a.f_v - b2.f_v + b3.f_v - b4.f_v;
   c.d_dz += a.f_v + b2.f_v - b3.f_v - b4.f_v;
-  return assemble(c, R, dx, dy, k0_);
+  return assemble(c, R, dx, dy, k0_, source_gradient, d_dzeta);
 }
 
 }  // namespace nami::bem

@@ -7,6 +7,11 @@
 
 namespace nami::bem {
 
+WavePartPair GreenFunction::wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
+  const WavePart forward = wave_part(x, xi), backward = wave_part(xi, x);
+  return {forward.value, forward.gradient, backward.gradient};
+}
+
 std::unique_ptr<GreenFunction> green_function(double omega, const Environment& env) {
   env.validate();
   check::positive(omega, "omega", "rad/s");

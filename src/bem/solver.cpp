@@ -1,8 +1,8 @@
 // Assembly and solution of the panel method (include/nami/bem/solver.hpp).
 #include "nami/bem/solver.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,7 +24,7 @@
 
 namespace nami::bem {
 
-namespace {
+namespace solver {
 
 using Complex = std::complex<double>;
 
@@ -57,7 +57,7 @@ Incident incident(const Eigen::Vector3d& x, double k, double depth, double beta)
   return w;
 }
 
-}  // namespace
+}  // namespace solver
 
 std::string_view to_string(LidMode mode) {
   switch (mode) {
@@ -96,6 +96,7 @@ bool SolverOptions::IsValid(std::string* why) const {
 
 FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, std::span<const double> wave_directions,
                                 const Environment& env, const SolverOptions& options) {
+  using namespace solver;
   std::string why;
   if (!options.IsValid(&why)) throw InvalidArgument(why);
   const auto* limit = dynamic_cast<const LimitGreenFunction*>(&green);
@@ -159,13 +160,18 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const detail::RankineZones zones{options.near_radius, options.far_radius};
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double factor = -1.0 / (4.0 * pi);
-  // The integral over panel j of G and of grad_x G at the centroid of panel i.
-  auto panel_integrals = [&](std::size_t i, std::size_t j) {
+  // The integrals over panel j of 1/r + image/r1 and of their gradient at the centroid of panel i (exact or
+  // approximated by zones, rankine.hpp).
+  auto rankine_part = [&](std::size_t i, std::size_t j) {
     const Eigen::Vector3d& x = panels[i].geometry.centroid;
     const auto direct = detail::rankine(panels[j], x, zones, i == j);
     const auto mirror = detail::rankine(images[j], x, zones);
-    Complex value = direct.potential + image * mirror.potential;
-    Eigen::Vector3cd gradient = (direct.gradient + image * mirror.gradient).cast<Complex>();
+    return std::pair{Complex(direct.potential + image * mirror.potential), Eigen::Vector3cd((direct.gradient + image * mirror.gradient).cast<Complex>())};
+  };
+  // The integral over panel j of G and of grad_x G at the centroid of panel i.
+  auto panel_integrals = [&](std::size_t i, std::size_t j) {
+    auto [value, gradient] = rankine_part(i, j);
+    const Eigen::Vector3d& x = panels[i].geometry.centroid;
     for (const auto& q : wave_points[j]) {
       const auto w = green.wave_part(x, q.point);
       value += q.weight * w.value;
@@ -173,19 +179,37 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
     }
     return std::pair{value, gradient};
   };
-  auto influence = [&](std::size_t i, std::size_t j) {
-    const Eigen::Vector3d& ni = panels[i].geometry.normal;
-    // The jump of dphi/dn across a source sheet: +sigma/2 on the side the normal points to (the fluid, for the
-    // hull); the lid's zero normal velocity is imposed on its lower side, inside the body: -sigma/2.
+  // K_ij and S_ij from the integrals. The jump of dphi/dn across a source sheet: +sigma/2 on the side the normal
+  // points to (the fluid, for the hull); the lid's zero normal velocity is imposed on its lower side, inside the
+  // body: -sigma/2.
+  auto entry = [&](std::size_t i, std::size_t j, Complex value, const Eigen::Vector3cd& gradient) {
     const double jump = i < nb ? 0.5 : -0.5;
-    const auto [value, gradient] = panel_integrals(i, j);
-    return detail::Influence{factor * ni.cast<Complex>().dot(gradient) + (i == j ? jump : 0.0), factor * value};
+    return detail::Influence{factor * panels[i].geometry.normal.cast<Complex>().dot(gradient) + (i == j ? jump : 0.0), factor * value};
   };
+  auto influence = [&](std::size_t i, std::size_t j) {
+    const auto [value, gradient] = panel_integrals(i, j);
+    return entry(i, j, value, gradient);
+  };
+  // Reciprocity (one-point wave quadrature: the wave part at the two centroids): one Green-function evaluation for
+  // K_ij, S_ij and the mirrored K_i2j2, S_i2j2 (symmetric_solve.hpp), the 1/r integrals per entry.
+  auto reciprocal = [&](std::size_t i, std::size_t j, std::size_t i2, std::size_t j2, const Eigen::Vector3d& reflection) {
+    auto [value, gradient] = rankine_part(i, j);
+    auto [value2, gradient2] = rankine_part(i2, j2);
+    const auto w = green.wave_part_pair(panels[i].geometry.centroid, panels[j].geometry.centroid);
+    const double area = panels[j].geometry.area, area2 = panels[j2].geometry.area;
+    value += area * w.value;
+    gradient += area * w.gradient;
+    value2 += area2 * w.value;
+    gradient2 += area2 * (reflection.cast<Complex>().cwiseProduct(w.source_gradient));
+    return std::array<detail::Influence, 2>{entry(i, j, value, gradient), entry(i2, j2, value2, gradient2)};
+  };
+  const bool use_reciprocity = !limit && options.wave_quadrature == 1;
   const bool use_symmetry = options.symmetry == SymmetryMode::automatic;
   const PanelSymmetry symmetry = find_symmetry(mesh.panels, lid, use_symmetry, use_symmetry);
   result.symmetry_x = symmetry.x_plane;
   result.symmetry_y = symmetry.y_plane;
-  const auto solution = detail::solve_by_symmetry(symmetry, nb, V, threads, influence);
+  const auto solution = use_reciprocity ? detail::solve_by_symmetry(symmetry, nb, V, threads, influence, reciprocal)
+                                        : detail::solve_by_symmetry(symmetry, nb, V, threads, influence);
   const Eigen::MatrixXcd& sigma = solution.sigma;
   const Eigen::MatrixXcd& phi = solution.phi;  // potentials at the hull's centroids, per unit velocity / per psi
 

@@ -1,12 +1,12 @@
 // Planes of symmetry of a mesh and the panel method's system solved on them (include/nami/bem/symmetry.hpp).
 #include "nami/bem/symmetry.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <unordered_map>
 
+#include "detail/dense_lu.hpp"
 #include "detail/symmetric_solve.hpp"
 #include "detail/threads.hpp"
 #include "nami/core/check.hpp"
@@ -124,41 +124,70 @@ PanelSymmetry find_symmetry(std::span<const Panel> hull, std::span<const Panel> 
 namespace detail {
 
 SymmetricSolution solve_by_symmetry(const PanelSymmetry& symmetry, std::size_t hull_panels, const Eigen::MatrixXcd& V, int threads,
-                                    const InfluenceFunction& influence) {
+                                    const InfluenceFunction& influence, const ReciprocalInfluenceFunction& reciprocal) {
   const int parts = symmetry.group_size();
   const auto& orbits = symmetry.orbits;
   const auto m = static_cast<Eigen::Index>(orbits.size());
   const auto mh = static_cast<Eigen::Index>(std::count_if(orbits.begin(), orbits.end(), [&](const auto& o) { return o[0] < hull_panels; }));
   const Eigen::Index columns = V.cols();
+  std::array<std::array<double, 4>, 4> chi{};  // chi[p][g] = character(p, g)
+  std::array<Eigen::Vector3d, 4> reflection;    // the diagonal of element g: e, S_y, S_x, S_x S_y (those present)
+  for (int p = 0; p < parts; ++p)
+    for (int g = 0; g < parts; ++g) chi[p][g] = symmetry.character(p, g);
+  {
+    int g = 0;
+    reflection[g++] = {1, 1, 1};
+    if (symmetry.y_plane) reflection[g++] = {1, -1, 1};
+    if (symmetry.x_plane) reflection[g++] = {-1, 1, 1};
+    if (symmetry.y_plane && symmetry.x_plane) reflection[g++] = {-1, -1, 1};
+  }
   std::vector<Eigen::MatrixXcd> K(parts, Eigen::MatrixXcd(m, m)), S(parts, Eigen::MatrixXcd(mh, m));
   // K_chi(r, r') = sum_g chi(g) K(r, g r'), and S_chi likewise.
+  auto store = [&](Eigen::Index row, Eigen::Index c, const std::array<Influence, 4>& terms) {
+    for (int p = 0; p < parts; ++p) {
+      std::complex<double> k = 0.0, s = 0.0;
+      for (int g = 0; g < parts; ++g) {
+        k += chi[p][g] * terms[g].normal_velocity;
+        s += chi[p][g] * terms[g].potential;
+      }
+      K[p](row, c) = k;
+      if (row < mh) S[p](row, c) = s;
+    }
+  };
+  // Rows interleaved over the threads; with reciprocity row r fills (r, c) and (c, r) for c >= r, so two threads
+  // never write the same entry, and the rows' shrinking lengths still balance.
   run_in_threads(static_cast<std::size_t>(m), threads, [&](std::size_t r) {
     const std::size_t i = orbits[r][0];
     const auto row = static_cast<Eigen::Index>(r);
-    std::array<Influence, 4> terms;
-    for (Eigen::Index c = 0; c < m; ++c) {
-      for (int g = 0; g < parts; ++g) terms[g] = influence(i, orbits[c][g]);
-      for (int p = 0; p < parts; ++p) {
-        std::complex<double> k = 0.0, s = 0.0;
-        for (int g = 0; g < parts; ++g) {
-          k += symmetry.character(p, g) * terms[g].normal_velocity;
-          s += symmetry.character(p, g) * terms[g].potential;
-        }
-        K[p](row, c) = k;
-        if (row < mh) S[p](row, c) = s;
+    std::array<Influence, 4> terms, swapped;
+    for (Eigen::Index c = reciprocal ? row : 0; c < m; ++c) {
+      if (!reciprocal || c == row) {
+        for (int g = 0; g < parts; ++g) terms[g] = influence(i, orbits[c][g]);
+        store(row, c, terms);
+        continue;
       }
+      for (int g = 0; g < parts; ++g) {
+        const auto both = reciprocal(i, orbits[c][g], orbits[c][0], orbits[r][g], reflection[g]);
+        terms[g] = both[0];
+        swapped[g] = both[1];
+      }
+      store(row, c, terms);
+      store(c, row, swapped);
     }
   });
   SymmetricSolution out{Eigen::MatrixXcd::Zero(V.rows(), columns), Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(hull_panels), columns)};
   std::vector<Eigen::MatrixXcd> sigma(parts), phi(parts);
+  // The parts on parallel threads, each LU on one LAPACK thread: OpenBLAS's threaded LU rounds differently with
+  // each thread count, and the results must not depend on `threads` (tests/cpp/bem/test_solver.cpp).
+  const LapackThreads lapack_threads(1);
   run_in_threads(static_cast<std::size_t>(parts), threads, [&](std::size_t p) {
     // V_chi(r) = (1/|G|) sum_g chi(g) V(g r).
     Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(m, columns);
     for (Eigen::Index r = 0; r < m; ++r)
       for (int g = 0; g < parts; ++g)
-        rhs.row(r) += (symmetry.character(static_cast<int>(p), g) / parts) * V.row(static_cast<Eigen::Index>(orbits[r][g]));
-    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>> lu(K[p]);  // in place: K[p] holds the factors
-    sigma[p] = lu.solve(rhs);
+        rhs.row(r) += (chi[p][g] / parts) * V.row(static_cast<Eigen::Index>(orbits[r][g]));
+    lu_solve_in_place(K[p], rhs);  // K[p] now holds the factors, rhs the solution
+    sigma[p] = std::move(rhs);
     phi[p] = S[p] * sigma[p];
   });
   // sigma(g r) = sum_chi chi(g) sigma_chi(r), and phi likewise.
@@ -166,8 +195,8 @@ SymmetricSolution solve_by_symmetry(const PanelSymmetry& symmetry, std::size_t h
     for (Eigen::Index r = 0; r < m; ++r)
       for (int g = 0; g < parts; ++g) {
         const auto i = static_cast<Eigen::Index>(orbits[r][g]);
-        out.sigma.row(i) += symmetry.character(p, g) * sigma[p].row(r);
-        if (r < mh) out.phi.row(i) += symmetry.character(p, g) * phi[p].row(r);
+        out.sigma.row(i) += chi[p][g] * sigma[p].row(r);
+        if (r < mh) out.phi.row(i) += chi[p][g] * phi[p].row(r);
       }
   return out;
 }

@@ -44,6 +44,8 @@ class DeepWaterGreenFunction final : public GreenFunction {
  public:
   DeepWaterGreenFunction(double omega, double g);
   [[nodiscard]] WavePart wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const override;
+  /// One evaluation: G_wave depends on R and z + zeta only, so grad_xi = (-dG/dx, -dG/dy, dG/dz).
+  [[nodiscard]] WavePartPair wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const override;
   [[nodiscard]] double omega() const override { return omega_; }
   [[nodiscard]] double wavenumber() const override { return nu_; }
 

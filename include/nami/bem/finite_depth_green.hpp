@@ -53,6 +53,9 @@ class FiniteDepthGreenFunction final : public GreenFunction {
   /// omega [rad/s] > 0, env.depth [m] finite and > 0, env.g [m/s^2] > 0.
   FiniteDepthGreenFunction(double omega, const Environment& env);
   [[nodiscard]] WavePart wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const override;
+  /// One evaluation (tables or John's series) for both gradients: grad_xi has the opposite horizontal part and
+  /// the zeta-derivative, which the same terms give with z and zeta exchanged.
+  [[nodiscard]] WavePartPair wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const override;
   [[nodiscard]] double omega() const override { return omega_; }
   [[nodiscard]] double wavenumber() const override { return k0_; }
   /// The wave part by a chosen method (tests compare the two in their overlap). john_series needs R > 0.
@@ -65,9 +68,12 @@ class FiniteDepthGreenFunction final : public GreenFunction {
   struct Tables;  // the per-frequency tables of A and B (src/bem/finite_depth_green.cpp)
 
  private:
-  [[nodiscard]] WavePart john_series(double R, double dx, double dy, double z, double zeta) const;
+  // source_gradient, when not null, receives grad_xi.
+  [[nodiscard]] WavePart evaluate(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, FiniteDepthMethod method,
+                                  Eigen::Vector3cd* source_gradient) const;
+  [[nodiscard]] WavePart john_series(double R, double dx, double dy, double z, double zeta, Eigen::Vector3cd* source_gradient) const;
   [[nodiscard]] WavePart integral(double R, double dx, double dy, double z, double zeta) const;
-  [[nodiscard]] WavePart tabulated(double R, double dx, double dy, double z, double zeta) const;
+  [[nodiscard]] WavePart tabulated(double R, double dx, double dy, double z, double zeta, Eigen::Vector3cd* source_gradient) const;
   double omega_, g_, h_, nu_, k0_;
   std::vector<double> evanescent_;  // k_m [rad/m], m = 1..
   std::shared_ptr<const Tables> tables_;

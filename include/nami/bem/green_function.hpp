@@ -27,12 +27,23 @@ struct WavePart {
   Eigen::Vector3cd gradient;             ///< grad_x G_wave(x, xi) [1/m^2]
 };
 
+/// G_wave with its gradients with respect to both points: by reciprocity G_wave(x, xi) = G_wave(xi, x), so one
+/// evaluation gives the influence of xi at x and of x at xi (the panel solver's pairs of panels).
+struct WavePartPair {
+  std::complex<double> value;        ///< G_wave(x, xi) = G_wave(xi, x) [1/m]
+  Eigen::Vector3cd gradient;         ///< grad_x G_wave(x, xi) [1/m^2]
+  Eigen::Vector3cd source_gradient;  ///< grad_xi G_wave(x, xi), the gradient of G_wave(xi, x) in its first point [1/m^2]
+};
+
 /// One frequency's Green function (construct with green_function()). Thread-safe for concurrent calls.
 class GreenFunction {
  public:
   virtual ~GreenFunction() = default;
   /// G_wave(x, xi) and grad_x G_wave; x and xi [m] in the fluid (z <= 0, z >= -h).
   [[nodiscard]] virtual WavePart wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const = 0;
+  /// G_wave(x, xi) and its gradients in x and in xi at the cost of about one wave_part() (the default
+  /// implementation makes two calls; the deep-water and finite-depth functions override it).
+  [[nodiscard]] virtual WavePartPair wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const;
   [[nodiscard]] virtual double omega() const = 0;       ///< angular frequency [rad/s]
   [[nodiscard]] virtual double wavenumber() const = 0;  ///< propagating wavenumber k0 [rad/m]
 };

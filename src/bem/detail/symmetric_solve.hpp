@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <complex>
 #include <cstddef>
 #include <functional>
@@ -18,6 +19,12 @@ struct Influence {
   std::complex<double> potential;
 };
 using InfluenceFunction = std::function<Influence(std::size_t i, std::size_t j)>;
+/// A reciprocal pair of influences, (i, j) and (i2, j2), where panel i2's centroid is reflection * panel j's and
+/// j2's is reflection * i's (reflection: the diagonal of the element of the symmetry group that relates them).
+/// The wave part of the Green function is the same for both (G(x, xi) = G(xi, x) and G(S x, S xi) = G(x, xi)
+/// when the wave part is taken at the centroids): one evaluation serves the two entries.
+using ReciprocalInfluenceFunction =
+    std::function<std::array<Influence, 2>(std::size_t i, std::size_t j, std::size_t i2, std::size_t j2, const Eigen::Vector3d& reflection)>;
 
 struct SymmetricSolution {
   Eigen::MatrixXcd sigma;  ///< source strengths, (hull + lid panels, right-hand sides)
@@ -26,8 +33,10 @@ struct SymmetricSolution {
 
 /// Solves K sigma = V (V: one column per right-hand side on all panels) and phi = S sigma with the |G| reduced
 /// systems of `symmetry` (orbits over hull + lid, hull representatives first), assembled from `influence`
-/// on `threads` threads (rows) and factorised in place, the parts on parallel threads.
+/// on `threads` threads (rows) and factorised in place (detail/dense_lu.hpp), the parts on parallel threads.
+/// With `reciprocal`, each unordered pair of reduced rows (r, r') is evaluated once per group element
+/// through it (filling K(r, g r') and K(r', g r)), the diagonal through `influence`.
 SymmetricSolution solve_by_symmetry(const PanelSymmetry& symmetry, std::size_t hull_panels, const Eigen::MatrixXcd& V, int threads,
-                                    const InfluenceFunction& influence);
+                                    const InfluenceFunction& influence, const ReciprocalInfluenceFunction& reciprocal = {});
 
 }  // namespace nami::bem::detail

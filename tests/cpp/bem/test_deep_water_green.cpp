@@ -173,6 +173,25 @@ TEST(DeepWaterGreen, FreeSurfaceConditionAndSymmetryOfTheDimensionalFunction) {
   }
 }
 
+// wave_part_pair (one evaluation for the solver's two reciprocal entries): its value and x-gradient are
+// wave_part(x, xi)'s, its xi-gradient is wave_part(xi, x)'s x-gradient (reciprocity, G(x, xi) = G(xi, x)), in the
+// near series (rho < 2), the tables and the far field. An identity of the formulas: to round-off.
+TEST(DeepWaterGreen, PairGivesBothGradientsByReciprocity) {
+  Environment env;
+  env.g = 9.81;
+  const auto green = green_function(1.3, env);  // nu = 0.172 /m
+  for (double R : {0.0, 0.4, 3.0, 20.0, 300.0})
+    for (double depth : {0.05, 1.0, 30.0}) {
+      const Eigen::Vector3d x(0.2 + 0.6 * R, -0.1 + 0.8 * R, -0.3), xi(0.2, -0.1, -depth);
+      const auto pair = green->wave_part_pair(x, xi);
+      const auto forward = green->wave_part(x, xi), backward = green->wave_part(xi, x);
+      EXPECT_EQ(pair.value, forward.value);
+      EXPECT_LT((pair.gradient - forward.gradient).norm(), 1e-14 * forward.gradient.norm()) << "R " << R << " depth " << depth;
+      EXPECT_LT((pair.source_gradient - backward.gradient).norm(), 1e-14 * backward.gradient.norm()) << "R " << R << " depth " << depth;
+      EXPECT_LT(std::abs(backward.value - forward.value), 1e-14 * std::abs(forward.value));
+    }
+}
+
 TEST(DeepWaterGreen, InvalidInputIsRejected) {
   const double nan = std::nan("");
   EXPECT_THROW((void)deep_water_integral(nan, -1.0), InvalidArgument);

@@ -151,6 +151,27 @@ TEST(FiniteDepthGreen, SymmetryAndTheDeepWaterLimit) {
   EXPECT_LT(previous, 1e-7 * std::abs(reference->wave_part(x, xi).value));
 }
 
+// wave_part_pair's xi-gradient (the zeta-derivative from the same terms with z and zeta exchanged) equals
+// wave_part(xi, x)'s x-gradient (reciprocity) in the tables (R < 2 h) and in John's series (R > 2 h), from
+// shallow to deep water, on the free surface and the seabed: an identity of the formulas, to round-off.
+TEST(FiniteDepthGreen, PairGivesBothGradientsByReciprocity) {
+  for (double kh : {0.1, 1.2, 8.0}) {
+    const auto green = at_kh(kh);
+    for (double R_h : {0.0, 0.3, 1.5, 2.5, 6.0})
+      for (const auto& [z_h, zeta_h] : {std::pair{-0.1, -0.7}, std::pair{0.0, -1.0}, std::pair{-0.95, -0.2}}) {
+        if (R_h == 0.0 && z_h == -0.1) continue;
+        const Eigen::Vector3d x(0.6 * R_h * h + 0.3, 0.8 * R_h * h - 0.2, z_h * h), xi(0.3, -0.2, zeta_h * h);
+        const auto pair = green.wave_part_pair(x, xi);
+        const auto forward = green.wave_part(x, xi), backward = green.wave_part(xi, x);
+        const double scale = forward.gradient.norm() + std::abs(forward.value) / h;
+        EXPECT_LT(std::abs(pair.value - forward.value), 1e-13 * std::abs(forward.value)) << "kh " << kh << " R/h " << R_h;
+        EXPECT_LT((pair.gradient - forward.gradient).norm(), 1e-13 * scale) << "kh " << kh << " R/h " << R_h;
+        EXPECT_LT((pair.source_gradient - backward.gradient).norm(), 1e-12 * scale)
+            << "kh " << kh << " R/h " << R_h << " z/h " << z_h << " zeta/h " << zeta_h;
+      }
+  }
+}
+
 // The tabulated method (the default below R = table_radius h = 2 h) against the exact methods: the integral below R = h/2, John's
 // series above, at random points over k0 h 0.01-300, including the free surface, the seabed, R = 0 and tiny R.
 struct Worst {

@@ -5,10 +5,13 @@
 // and a rotation centre off both planes, so that every right-hand side has all its parity parts.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <limits>
 
+#include "bem/detail/dense_lu.hpp"
+#include "bem/detail/symmetric_solve.hpp"
 #include "nami/bem/body_mesh.hpp"
 #include "nami/bem/mesh_io.hpp"
 #include "nami/bem/solver.hpp"
@@ -133,6 +136,63 @@ TEST(Symmetry, OnePlaneEqualsWholeMesh) {
     for (auto& v : p.vertices) v.y() += 0.3;  // only x = 0 left
   expect_same_results(mesh, Environment{9.81, 1025.0, inf}, LidMode::on, true, false);
   expect_same_results(mesh, Environment{9.81, 1025.0, 6.0}, LidMode::off, true, false);
+}
+
+// The reciprocal assembly (each unordered pair of reduced rows once, symmetric_solve.hpp) against the entry-by-entry
+// one, with an influence that is invariant under the reflections but not symmetric in (i, j), so that a wrong
+// partner (i2, j2) or a missed entry changes the solution: equal to round-off, and every partner as documented
+// (centroid of i2 = reflection * centroid of j, of j2 = reflection * centroid of i). No planes, one, and both.
+TEST(Symmetry, ReciprocalAssemblyEqualsEntryByEntry) {
+  for (const auto* spec : {"box:3,2,1", "box:2.5,2,1"}) {  // 0.5 m panels: both planes; 5 along x: y = 0 only
+    const auto mesh = mesh_shape(spec, 0.5);
+    std::vector<Eigen::Vector3d> centroid;
+    for (const auto& p : mesh.panels) centroid.push_back(panel_geometry(p).centroid);
+    const auto n = static_cast<Eigen::Index>(mesh.size());
+    const Eigen::MatrixXcd V = Eigen::MatrixXcd::Random(n, 3);
+    auto influence = [&](std::size_t i, std::size_t j) {
+      const Eigen::Vector3d &a = centroid[i], &b = centroid[j];
+      const double d = (a - b).norm();
+      const std::complex<double> k(std::exp(-d) * (1.0 + 0.3 * a.z() + 0.1 * b.z() * b.z()), 0.05 * (a.x() * b.x() + a.y() * b.y()));
+      return detail::Influence{k + (i == j ? 4.0 : 0.0), 2.0 * k + 0.1 * a.z()};
+    };
+    std::atomic<int> partners = 0;
+    std::atomic<bool> contract = true;
+    auto reciprocal = [&](std::size_t i, std::size_t j, std::size_t i2, std::size_t j2, const Eigen::Vector3d& reflection) {
+      if (!((centroid[i2] - reflection.cwiseProduct(centroid[j])).norm() < 1e-12 &&
+            (centroid[j2] - reflection.cwiseProduct(centroid[i])).norm() < 1e-12))
+        contract = false;
+      ++partners;
+      return std::array<detail::Influence, 2>{influence(i, j), influence(i2, j2)};
+    };
+    for (bool planes : {false, true}) {
+      const auto symmetry = find_symmetry(mesh.panels, planes, planes);
+      const auto entrywise = detail::solve_by_symmetry(symmetry, mesh.size(), V, 1, influence);
+      const auto paired = detail::solve_by_symmetry(symmetry, mesh.size(), V, 2, influence, reciprocal);
+      EXPECT_LT(difference(paired.sigma, entrywise.sigma), 1e-13) << spec << " planes " << planes;
+      EXPECT_LT(difference(paired.phi, entrywise.phi), 1e-13) << spec << " planes " << planes;
+      EXPECT_TRUE(contract) << spec;
+      // The whole mesh once: n (n - 1) / 2 pairs; with the planes m (m - 1) / 2 per element.
+      const auto m = static_cast<int>(symmetry.orbits.size());
+      EXPECT_EQ(partners, m * (m - 1) / 2 * symmetry.group_size()) << spec << " planes " << planes;
+      partners = 0;
+    }
+  }
+}
+
+// The dense solve (LAPACK's zgetrf/zgetrs when built with one, else Eigen): the residual of A X = B to round-off
+// on a random, well-conditioned complex system with several right-hand sides; NaN, not a crash, when singular.
+TEST(Symmetry, DenseSolveResidualAndSingularMatrix) {
+  const Eigen::Index n = 150;
+  Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n);
+  A.diagonal().array() += 20.0;
+  const Eigen::MatrixXcd B = Eigen::MatrixXcd::Random(n, 7), A0 = A;
+  Eigen::MatrixXcd X = B;
+  detail::lu_solve_in_place(A, X);
+  EXPECT_LT((A0 * X - B).norm() / B.norm(), 1e-13);
+  Eigen::MatrixXcd singular = Eigen::MatrixXcd::Zero(4, 4), rhs = Eigen::MatrixXcd::Ones(4, 1);
+  singular(0, 0) = 1.0;
+  detail::lu_solve_in_place(singular, rhs);
+  EXPECT_FALSE(rhs.allFinite());
 }
 
 TEST(Symmetry, ModeStrings) {
