@@ -154,26 +154,32 @@ SymmetricSolution solve_by_symmetry(const PanelSymmetry& symmetry, std::size_t h
       if (row < mh) S[p](row, c) = s;
     }
   };
-  // Rows interleaved over the threads; with reciprocity row r fills (r, c) and (c, r) for c >= r, so two threads
-  // never write the same entry, and the rows' shrinking lengths still balance.
-  run_in_threads(static_cast<std::size_t>(m), threads, [&](std::size_t r) {
-    const std::size_t i = orbits[r][0];
-    const auto row = static_cast<Eigen::Index>(r);
+  // Blocks of `block` consecutive rows interleaved over the threads (the rows' lengths shrink with reciprocity:
+  // interleaving balances them). Within a block, column by column: the block's entries of column c are contiguous
+  // (column-major), and the mirrored entries (c, r) of consecutive c share cache lines; row by row, each write
+  // would touch a new line (a third of the assembly's time at 4,000 panels). With reciprocity row r fills (r, c)
+  // and (c, r) for c >= r only, so two threads never write the same entry.
+  constexpr Eigen::Index block = 16;
+  const auto blocks = static_cast<std::size_t>((m + block - 1) / block);
+  run_in_threads(blocks, threads, [&](std::size_t b) {
+    const Eigen::Index first = static_cast<Eigen::Index>(b) * block, last = std::min(m, first + block);
     std::array<Influence, 4> terms, swapped;
-    for (Eigen::Index c = reciprocal ? row : 0; c < m; ++c) {
-      if (!reciprocal || c == row) {
-        for (int g = 0; g < parts; ++g) terms[g] = influence(i, orbits[c][g]);
+    for (Eigen::Index c = reciprocal ? first : 0; c < m; ++c)
+      for (Eigen::Index row = first; row < std::min(last, reciprocal ? c + 1 : last); ++row) {
+        const std::size_t i = orbits[static_cast<std::size_t>(row)][0];
+        if (!reciprocal || c == row) {
+          for (int g = 0; g < parts; ++g) terms[g] = influence(i, orbits[c][g]);
+          store(row, c, terms);
+          continue;
+        }
+        for (int g = 0; g < parts; ++g) {
+          const auto both = reciprocal(i, orbits[c][g], orbits[c][0], orbits[static_cast<std::size_t>(row)][g], reflection[g]);
+          terms[g] = both[0];
+          swapped[g] = both[1];
+        }
         store(row, c, terms);
-        continue;
+        store(c, row, swapped);
       }
-      for (int g = 0; g < parts; ++g) {
-        const auto both = reciprocal(i, orbits[c][g], orbits[c][0], orbits[r][g], reflection[g]);
-        terms[g] = both[0];
-        swapped[g] = both[1];
-      }
-      store(row, c, terms);
-      store(c, row, swapped);
-    }
   });
   SymmetricSolution out{Eigen::MatrixXcd::Zero(V.rows(), columns), Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(hull_panels), columns)};
   std::vector<Eigen::MatrixXcd> sigma(parts), phi(parts);

@@ -5,9 +5,36 @@
 
 namespace nami::bem::detail {
 
+namespace special_functions {
+// The series' ratios of consecutive terms, 1/(k+1)^2, 1/((k+1)(k+2)), 1/(k+3/2)^2, 1/((k+3/2)(k+5/2)), and the
+// harmonic numbers H_k, computed once: a multiplication per term in place of five divisions (the near field of
+// the deep-water Green function calls the series for every panel pair with rho < 2).
+constexpr int series_terms = 80;
+struct SeriesCoefficients {
+  double j0[series_terms], j1[series_terms], h0[series_terms], h1[series_terms], harmonic[series_terms];
+  SeriesCoefficients() {
+    double sum = 0.0;
+    for (int k = 0; k < series_terms; ++k) {
+      const double kk = k + 1.0;
+      j0[k] = 1.0 / (kk * kk);
+      j1[k] = 1.0 / (kk * (kk + 1.0));
+      h0[k] = 1.0 / ((k + 1.5) * (k + 1.5));
+      h1[k] = 1.0 / ((k + 1.5) * (k + 2.5));
+      if (k >= 1) sum += 1.0 / k;
+      harmonic[k] = sum;
+    }
+  }
+};
+const SeriesCoefficients& series_coefficients() {
+  static const SeriesCoefficients instance;
+  return instance;
+}
+}  // namespace special_functions
+
 SmallArgumentSeries small_argument_series(double x) {
   // Terms in q = x^2 / 4 with the ratios of consecutive terms, summed until they drop below 1e-17
   // of the largest. Gamma(k + 3/2) for the Struve series: Gamma(3/2) = sqrt(pi)/2, then * (k + 1/2).
+  const auto& c = special_functions::series_coefficients();
   const double pi = std::numbers::pi;
   const double q = 0.25 * x * x;
   const double half_x = 0.5 * x;
@@ -17,25 +44,20 @@ SmallArgumentSeries small_argument_series(double x) {
   const double gamma_a = 0.5 * std::sqrt(pi);   // Gamma(3/2)
   double t_h0 = half_x / (gamma_a * gamma_a);               // (-1)^k (x/2)^(2k+1) / Gamma(k+3/2)^2
   double t_h1 = q / (gamma_a * gamma_a * 1.5);              // (-1)^k (x/2)^(2k+2) / (Gamma(k+3/2) Gamma(k+5/2))
-  double harmonic = 0.0;
-  for (int k = 0; k < 80; ++k) {
+  for (int k = 0; k < special_functions::series_terms; ++k) {
     j0 += t_j0;
     j1 += t_j1;
     h0 += t_h0;
     h1 += t_h1;
-    if (k >= 1) {
-      harmonic += 1.0 / k;
-      // -(-1)^(k+1) H_k q^k/(k!)^2 = H_k * t_j0 (t_j0 carries (-1)^k); derivative d/dx q^k = k q^k * 2/x.
-      y_sum += harmonic * t_j0;
-      y_sum_d += harmonic * t_j0 * k;  // times 2/x below
-    }
-    const double kk = k + 1.0;
+    // -(-1)^(k+1) H_k q^k/(k!)^2 = H_k * t_j0 (t_j0 carries (-1)^k); derivative d/dx q^k = k q^k * 2/x (H_0 = 0).
+    y_sum += c.harmonic[k] * t_j0;
+    y_sum_d += c.harmonic[k] * t_j0 * k;  // times 2/x below
     const double size = std::abs(t_j0) + std::abs(t_h0) + std::abs(t_h1);
     if (k > 2 && size < 1e-17) break;
-    t_j0 *= -q / (kk * kk);
-    t_j1 *= -q / (kk * (kk + 1.0));
-    t_h0 *= -q / ((k + 1.5) * (k + 1.5));
-    t_h1 *= -q / ((k + 1.5) * (k + 2.5));
+    t_j0 *= -q * c.j0[k];
+    t_j1 *= -q * c.j1[k];
+    t_h0 *= -q * c.h0[k];
+    t_h1 *= -q * c.h1[k];
   }
   const double ln2_minus_gamma = std::numbers::ln2 - std::numbers::egamma;
   SmallArgumentSeries s;

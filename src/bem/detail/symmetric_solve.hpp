@@ -33,7 +33,7 @@ struct SymmetricSolution {
 
 /// Solves K sigma = V (V: one column per right-hand side on all panels) and phi = S sigma with the |G| reduced
 /// systems of `symmetry` (orbits over hull + lid, hull representatives first), assembled from `influence`
-/// on `threads` threads (rows) and factorised in place (detail/dense_lu.hpp), the parts on parallel threads.
+/// on `threads` threads (blocks of rows) and factorised in place (detail/dense_lu.hpp), the parts on parallel threads.
 /// With `reciprocal`, each unordered pair of reduced rows (r, r') is evaluated once per group element
 /// through it (filling K(r, g r') and K(r', g r)), the diagonal through `influence`.
 SymmetricSolution solve_by_symmetry(const PanelSymmetry& symmetry, std::size_t hull_panels, const Eigen::MatrixXcd& V, int threads,
