@@ -5,7 +5,7 @@ Meshes: nami writes each body as a WAMIT .gdf with its planes of symmetry (ISX =
 `nami hydro bem --body ... --write-mesh FILE`); both tools read that same file (capytaine:
 cpt.load_mesh(FILE, file_format="gdf") -> a ReflectionSymmetricMesh of both planes). Bodies: the floating
 hemisphere (R = 1 m), the truncated vertical cylinder (R = 1 m, draft 1 m) and the semi-submersible of
-examples/semisub.toml at its draft, at 1,000-4,000 panels. Deep water, g = 9.81, rho = 1000, rotation centre
+examples/semisub.toml at its draft, at 1,000-4,000 panels. Deep water (or --depth H [m]), g = 9.81, rho = 1000, rotation centre
 at the origin. One frequency each: 6 radiation problems and 1 diffraction problem (heading 0). Each tool at its
 best settings: capytaine with its lid (mesh.generate_lid just below z = 0) and its symmetries, the default
 Delhommeau Green function and LU engine; nami with its lid and its symmetry planes (--symmetry auto), and for
@@ -51,12 +51,12 @@ def rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def worker_nami(gdf, omega, threads, symmetry):
+def worker_nami(gdf, omega, threads, symmetry, depth):
     from nami import hydro
 
     base = rss_mb()
     t0, c0 = time.perf_counter(), time.process_time()
-    ds = hydro.bem([omega], [0.0], mesh=gdf, depth=float("inf"), rho=RHO, g=G, threads=threads, lid="on",
+    ds = hydro.bem([omega], [0.0], mesh=gdf, depth=depth, rho=RHO, g=G, threads=threads, lid="on",
                    symmetry=symmetry)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     a = ds.added_mass.isel(omega=0).values.tolist()
@@ -66,7 +66,7 @@ def worker_nami(gdf, omega, threads, symmetry):
                 panels=int(ds.attrs.get("panels", 0)) if "panels" in ds.attrs else None)
 
 
-def worker_capytaine(gdf, omega, threads):
+def worker_capytaine(gdf, omega, threads, depth):
     import numpy as np
     import capytaine as cpt
 
@@ -75,9 +75,9 @@ def worker_capytaine(gdf, omega, threads):
     lid = mesh.generate_lid(z=-0.01 * float(np.sqrt(np.mean(mesh.merged().faces_areas))))
     body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid, dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)))
     solver = cpt.BEMSolver()
-    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=omega, water_depth=np.inf, rho=RHO, g=G)
+    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=omega, water_depth=depth, rho=RHO, g=G)
                 for d in DOFS]
-    problems.append(cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=omega, water_depth=np.inf, rho=RHO, g=G))
+    problems.append(cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=omega, water_depth=depth, rho=RHO, g=G))
     base = rss_mb()
     t0, c0 = time.perf_counter(), time.process_time()
     results = solver.solve_all(problems, progress_bar=False)
@@ -90,10 +90,10 @@ def worker_capytaine(gdf, omega, threads):
                 panels=int(mesh.nb_faces), lid_panels=int(lid.nb_faces))
 
 
-def run_worker(tool, gdf, omega, threads, symmetry="auto"):
+def run_worker(tool, gdf, omega, threads, depth, symmetry="auto"):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OPENBLAS_NUM_THREADS=str(threads), MKL_NUM_THREADS=str(threads))
     cmd = [sys.executable, __file__, "--worker", tool, "--gdf", gdf, "--omega", str(omega), "--threads", str(threads),
-           "--symmetry", symmetry]
+           "--symmetry", symmetry, "--depth", str(depth)]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
     if out.returncode != 0:
         raise RuntimeError(f"{tool} failed on {gdf}:\n{out.stderr[-3000:]}")
@@ -130,6 +130,7 @@ def main():
     p.add_argument("--omega", type=float)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--symmetry", default="auto")
+    p.add_argument("--depth", type=float, default=float("inf"), help="water depth [m] (default inf: deep water)")
     p.add_argument("--quick", action="store_true", help="the ~1,000-panel meshes only")
     p.add_argument("--bodies", default="hemisphere,cylinder,semisub")
     p.add_argument("--levels", default="0,1", help="indices into the panel sizes (0: ~1,000, 1: ~2,000, 2: ~4,000)")
@@ -138,10 +139,10 @@ def main():
     p.add_argument("--out")
     a = p.parse_args()
     if a.worker == "nami":
-        print(json.dumps(worker_nami(a.gdf, a.omega, a.threads, a.symmetry)))
+        print(json.dumps(worker_nami(a.gdf, a.omega, a.threads, a.symmetry, a.depth)))
         return
     if a.worker == "capytaine":
-        print(json.dumps(worker_capytaine(a.gdf, a.omega, a.threads)))
+        print(json.dumps(worker_capytaine(a.gdf, a.omega, a.threads, a.depth)))
         return
     levels = [0] if a.quick else [int(x) for x in a.levels.split(",")]
     rows = []
@@ -154,13 +155,13 @@ def main():
                 gdf = write_mesh(body, size, folder)
                 omega = BODIES[body][1]
                 for threads in [int(x) for x in a.thread_counts.split(",")]:
-                    c = run_worker("capytaine", gdf, omega, threads)
-                    n = run_worker("nami", gdf, omega, threads)
+                    c = run_worker("capytaine", gdf, omega, threads, a.depth)
+                    n = run_worker("nami", gdf, omega, threads, a.depth)
                     row = dict(body=body, panel_size=size, panels=c["panels"], capytaine_lid_panels=c["lid_panels"],
-                               omega=omega, threads=threads, nami=n, capytaine=c, diff=relative_differences(n, c),
+                               omega=omega, threads=threads, depth=a.depth, nami=n, capytaine=c, diff=relative_differences(n, c),
                                load=os.getloadavg()[0])
                     if a.reference_off:
-                        row["nami_off"] = run_worker("nami", gdf, omega, threads, "off")
+                        row["nami_off"] = run_worker("nami", gdf, omega, threads, a.depth, "off")
                     rows.append(row)
                     print(f"{body:10s} {c['panels']:5d} panels {threads} thr | capytaine {c['wall']:7.2f} s wall {c['cpu']:7.2f} s cpu "
                           f"{c['rss_mb']:6.0f} MB | nami {n['wall']:7.2f} s wall {n['cpu']:7.2f} s cpu {n['rss_mb']:6.0f} MB | "

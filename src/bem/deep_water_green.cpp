@@ -65,6 +65,26 @@ void surface_values(double X, double& f, double& f_x, double& j0, double& j1) {
   j1 = b.j1;
 }
 
+// 1/n and 1/n! for the recursion below, computed once (multiplications in place of four divisions per term:
+// the recursion builds half the tables and serves every near pair with X <= V).
+constexpr int recursion_terms = 400;
+struct RecursionCoefficients {
+  double inverse[recursion_terms], inverse_factorial[recursion_terms];
+  RecursionCoefficients() {
+    double factorial = 1.0;
+    inverse[0] = inverse_factorial[0] = 1.0;
+    for (int n = 1; n < recursion_terms; ++n) {
+      factorial *= n;  // inf beyond 170!: 1/n! = 0, as the division by it gave
+      inverse[n] = 1.0 / n;
+      inverse_factorial[n] = 1.0 / factorial;
+    }
+  }
+};
+const RecursionCoefficients& recursion_coefficients() {
+  static const RecursionCoefficients instance;
+  return instance;
+}
+
 // The exact real part at X >= 0, V = -Y (V may be slightly negative for the tables' ghost nodes, then
 // X > 0). F0 solves dF0/dY - F0 = 1/rho, so F0 = e^{-V} [F0(X, 0) - Q], Q = int_0^V e^u (X^2+u^2)^(-1/2) du.
 RealPart real_part_exact(double X, double V) {
@@ -80,15 +100,15 @@ RealPart real_part_exact(double X, double V) {
     double k_curr = rho - X, dk_curr = X / rho - 1.0;                     // K~_1
     double sum = k_prev + k_curr, sum_x = dk_prev + dk_curr;
     double v_power = 1.0;  // V^(n-1)
-    double factorial = 1.0;
-    for (int n = 2; n < 400; ++n) {
+    const auto& c = recursion_coefficients();
+    const double x_over_rho = X / rho, x2 = X * X;
+    for (int n = 2; n < recursion_terms; ++n) {
       v_power *= V;
-      factorial *= n;
-      const double k_next = (v_power * rho - (n - 1) * X * X * k_prev) / n;
-      const double dk_next = (v_power * X / rho - (n - 1) * (2.0 * X * k_prev + X * X * dk_prev)) / n;
-      const double term = k_next / factorial;
+      const double k_next = (v_power * rho - (n - 1) * x2 * k_prev) * c.inverse[n];
+      const double dk_next = (v_power * x_over_rho - (n - 1) * (2.0 * X * k_prev + x2 * dk_prev)) * c.inverse[n];
+      const double term = k_next * c.inverse_factorial[n];
       sum += term;
-      sum_x += dk_next / factorial;
+      sum_x += dk_next * c.inverse_factorial[n];
       k_prev = k_curr;
       dk_prev = dk_curr;
       k_curr = k_next;

@@ -1,5 +1,7 @@
 #include "rankine.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace nami::bem::detail {
@@ -23,41 +25,58 @@ Panel mirrored_in_free_surface(const Panel& panel) {
   return p;
 }
 
-double solid_angle(const PanelData& panel, const Eigen::Vector3d& x) {
+namespace rankine_helpers {  // (not `rankine`: the function of that name below)
+// The solid angle from the vertices' offsets r_k = v_k - x and their lengths (computed once for both sums).
+double solid_angle(const std::array<Eigen::Vector3d, 4>& r, const std::array<double, 4>& length, int count) {
   // Fan of triangles (v0, v_k, v_k+1); van Oosterom & Strackee: tan(Omega/2) = R1.(R2 x R3) / (r1 r2 r3 +
   // (R1.R2) r3 + (R1.R3) r2 + (R2.R3) r1) with R_i = v_i - x. Their sign is opposite to Omega's here.
   double omega = 0.0;
-  const Eigen::Vector3d r1 = panel.vertices[0] - x;
-  const double n1 = r1.norm();
-  for (int k = 1; k + 1 < panel.vertex_count; ++k) {
-    const Eigen::Vector3d r2 = panel.vertices[k] - x, r3 = panel.vertices[k + 1] - x;
-    const double n2 = r2.norm(), n3 = r3.norm();
+  const Eigen::Vector3d& r1 = r[0];
+  const double n1 = length[0];
+  for (int k = 1; k + 1 < count; ++k) {
+    const Eigen::Vector3d &r2 = r[k], &r3 = r[k + 1];
+    const double n2 = length[k], n3 = length[k + 1];
     const double numerator = r1.dot(r2.cross(r3));
     const double denominator = n1 * n2 * n3 + r1.dot(r2) * n3 + r1.dot(r3) * n2 + r2.dot(r3) * n1;
     omega -= 2.0 * std::atan2(numerator, denominator);
   }
   return omega;
 }
+void offsets(const PanelData& panel, const Eigen::Vector3d& x, std::array<Eigen::Vector3d, 4>& r, std::array<double, 4>& length) {
+  for (int k = 0; k < panel.vertex_count; ++k) {
+    r[k] = panel.vertices[k] - x;
+    length[k] = r[k].norm();
+  }
+}
+}  // namespace rankine_helpers
+
+double solid_angle(const PanelData& panel, const Eigen::Vector3d& x) {
+  std::array<Eigen::Vector3d, 4> r;
+  std::array<double, 4> length{};
+  rankine_helpers::offsets(panel, x, r, length);
+  return rankine_helpers::solid_angle(r, length, panel.vertex_count);
+}
 
 RankineIntegral rankine_exact(const PanelData& panel, const Eigen::Vector3d& x, bool on_panel) {
   const auto& n = panel.geometry.normal;
   const double z = (x - panel.geometry.centroid).dot(n);
-  const double omega = on_panel ? 0.0 : solid_angle(panel, x);
-  RankineIntegral out;
   const int count = panel.vertex_count;
+  std::array<Eigen::Vector3d, 4> r;  // v_k - x
+  std::array<double, 4> length{};    // |v_k - x|
+  rankine_helpers::offsets(panel, x, r, length);
+  const double omega = on_panel ? 0.0 : rankine_helpers::solid_angle(r, length, count);
+  RankineIntegral out;
   for (int k = 0; k < count; ++k) {
-    const Eigen::Vector3d& a = panel.vertices[k];
-    const Eigen::Vector3d& b = panel.vertices[(k + 1) % count];
-    const Eigen::Vector3d edge = b - a;
+    const int next = (k + 1) % count;
+    const Eigen::Vector3d edge = panel.vertices[next] - panel.vertices[k];
     const double d = edge.norm();
     if (!(d > 0)) continue;
     const Eigen::Vector3d m = (edge / d).cross(n);
-    const double ra = (a - x).norm(), rb = (b - x).norm();
-    const double sum = ra + rb;
+    const double sum = length[k] + length[next];
     // sum - d >= 0 by the triangle inequality; 0 only with x on the edge itself (then a_k = 0).
     const double gap = std::max(sum - d, 1e-300);
     const double log_term = std::log((sum + d) / gap);
-    out.potential += (a - x).dot(m) * log_term;
+    out.potential += r[k].dot(m) * log_term;
     out.gradient -= m * log_term;
   }
   out.potential -= z * omega;
