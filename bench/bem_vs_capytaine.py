@@ -52,7 +52,8 @@ def rss_mb():
 
 
 def worker_nami(gdf, omega, threads, symmetry, depth):
-    from nami import hydro
+    import xarray  # noqa: F401  (imported before the clock, as capytaine's worker imports capytaine and xarray:
+    from nami import hydro  # nami.hydro.bem imports it on its first call, ~0.5 s of CPU that is not the solve)
 
     base = rss_mb()
     t0, c0 = time.perf_counter(), time.process_time()
