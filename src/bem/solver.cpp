@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <thread>
 
+#include "detail/dense_lu.hpp"
 #include "detail/format.hpp"
 #include "detail/rankine.hpp"
 #include "detail/symmetric_solve.hpp"
@@ -324,17 +326,42 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
   out.environment = env;
   out.options = options;
   out.panels = mesh.size();
-  for (double w : omegas) {
+  for (double w : omegas)
+    if ((w == 0.0 || std::isinf(w)) && !env.is_deep())
+      check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
+  auto one_frequency = [&](double w, const SolverOptions& o) {
     if (w == 0.0 || std::isinf(w)) {
-      if (!env.is_deep())
-        check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
       const LimitGreenFunction g(w == 0.0 ? LimitGreenFunction::Limit::zero_frequency : LimitGreenFunction::Limit::infinite_frequency);
-      out.frequencies.push_back(solve_frequency(mesh, g, wave_directions, env, options));
-    } else {
-      const auto g = green_function(w, env);
-      out.frequencies.push_back(solve_frequency(mesh, *g, wave_directions, env, options));
+      return solve_frequency(mesh, g, wave_directions, env, o);
     }
+    const auto g = green_function(w, env);
+    return solve_frequency(mesh, *g, wave_directions, env, o);
+  };
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 1 || omegas.size() < static_cast<std::size_t>(threads)) {
+    for (double w : omegas) out.frequencies.push_back(one_frequency(w, options));
+    return out;
   }
+  // At least as many frequencies as threads: the frequencies in parallel, one thread each (the same results: a
+  // solve does not depend on its thread count; memory: one frequency's matrices per thread). One LAPACK thread
+  // set here, around the parallel region (detail::LapackThreads), and errors carried back to this thread.
+  SolverOptions single = options;
+  single.threads = 1;
+  std::vector<FrequencyResult> results(omegas.size());
+  std::vector<std::exception_ptr> errors(omegas.size());
+  {
+    const detail::LapackThreads lapack_threads(1);
+    detail::run_in_threads(omegas.size(), threads, [&](std::size_t f) {
+      try {
+        results[f] = one_frequency(omegas[f], single);
+      } catch (...) {
+        errors[f] = std::current_exception();
+      }
+    });
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  out.frequencies = std::move(results);
   return out;
 }
 

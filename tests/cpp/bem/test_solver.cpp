@@ -97,6 +97,35 @@ TEST(PanelMethod, AddedMassIsSymmetricAndThreadsAgree) {
   for (int i = 0; i < 6; ++i) EXPECT_GT(A(i, i), 0.0);
 }
 
+// solve() runs the frequencies in parallel (one thread each) when there are at least as many as threads: the
+// results must be those of the sequential sweep, bit for bit (a solve does not depend on its thread count), in
+// deep water with both limits and in finite depth; a bad omega is refused before any frequency is solved.
+TEST(PanelMethod, FrequenciesInParallelEqualTheSequentialSweep) {
+  const auto mesh = mesh_vertical_cylinder(1.0, 1.0, 1, 2, 8);
+  const std::vector<double> beta{0.0, 0.7};
+  for (double depth : {inf, 4.0}) {
+    const Environment env{9.81, 1025.0, depth};
+    const std::vector<double> omega = std::isinf(depth) ? std::vector<double>{0.0, 1.1, 2.3, inf} : std::vector<double>{0.8, 1.1, 2.3};
+    SolverOptions options;
+    options.rotation_centre = {0.3, -0.2, -0.4};
+    options.threads = 1;
+    const auto sequential = solve(mesh, omega, beta, env, options);
+    options.threads = 2;
+    const auto parallel = solve(mesh, omega, beta, env, options);
+    ASSERT_EQ(parallel.frequencies.size(), omega.size());
+    for (std::size_t f = 0; f < omega.size(); ++f) {
+      const auto &a = sequential.frequencies[f], &b = parallel.frequencies[f];
+      EXPECT_EQ(a.omega, b.omega);
+      EXPECT_EQ((a.added_mass - b.added_mass).norm(), 0.0) << "depth " << depth << " omega " << omega[f];
+      EXPECT_EQ((a.radiation_damping - b.radiation_damping).norm(), 0.0) << "depth " << depth << " omega " << omega[f];
+      EXPECT_EQ((a.excitation - b.excitation).norm(), 0.0) << "depth " << depth << " omega " << omega[f];
+    }
+  }
+  SolverOptions options;
+  options.threads = 2;
+  EXPECT_THROW(solve(mesh, std::vector<double>{1.0, 0.0}, beta, Environment{9.81, 1025.0, 4.0}, options), InvalidArgument);
+}
+
 TEST(PanelMethod, LidLeavesTheLimitsUnchanged) {
   const auto mesh = mesh_vertical_cylinder(1.0, 1.0, 3, 3, 24);
   SolverOptions with;
