@@ -155,7 +155,12 @@ TEST(FiniteDepthGreen, SymmetryAndTheDeepWaterLimit) {
 // wave_part(xi, x)'s x-gradient (reciprocity) in the tables (R < 2 h) and in John's series (R > 2 h), from
 // shallow to deep water, on the free surface and the seabed: an identity of the formulas, to round-off.
 TEST(FiniteDepthGreen, PairGivesBothGradientsByReciprocity) {
-  for (double kh : {0.1, 1.2, 8.0}) {
+#ifdef NAMI_SANITIZE_BUILD
+  const std::vector<double> depths{1.2};  // each k0 h builds its tables: one under the sanitizers
+#else
+  const std::vector<double> depths{0.1, 1.2, 8.0};
+#endif
+  for (double kh : depths) {
     const auto green = at_kh(kh);
     for (double R_h : {0.0, 0.3, 1.5, 2.5, 6.0})
       for (const auto& [z_h, zeta_h] : {std::pair{-0.1, -0.7}, std::pair{0.0, -1.0}, std::pair{-0.95, -0.2}}) {
