@@ -16,7 +16,7 @@
 
 namespace nami::bem {
 
-namespace {
+namespace deep_water_green {
 
 constexpr double near_radius = 2.0;   // rho below: the exact representation
 constexpr double far_radius = 28.0;   // rho above: the far-field expansion
@@ -65,6 +65,26 @@ void surface_values(double X, double& f, double& f_x, double& j0, double& j1) {
   j1 = b.j1;
 }
 
+// 1/n and 1/n! for the recursion below, computed once (multiplications in place of four divisions per term:
+// the recursion builds half the tables and serves every near pair with X <= V).
+constexpr int recursion_terms = 400;
+struct RecursionCoefficients {
+  double inverse[recursion_terms], inverse_factorial[recursion_terms];
+  RecursionCoefficients() {
+    double factorial = 1.0;
+    inverse[0] = inverse_factorial[0] = 1.0;
+    for (int n = 1; n < recursion_terms; ++n) {
+      factorial *= n;  // inf beyond 170!: 1/n! = 0, as the division by it gave
+      inverse[n] = 1.0 / n;
+      inverse_factorial[n] = 1.0 / factorial;
+    }
+  }
+};
+const RecursionCoefficients& recursion_coefficients() {
+  static const RecursionCoefficients instance;
+  return instance;
+}
+
 // The exact real part at X >= 0, V = -Y (V may be slightly negative for the tables' ghost nodes, then
 // X > 0). F0 solves dF0/dY - F0 = 1/rho, so F0 = e^{-V} [F0(X, 0) - Q], Q = int_0^V e^u (X^2+u^2)^(-1/2) du.
 RealPart real_part_exact(double X, double V) {
@@ -80,15 +100,15 @@ RealPart real_part_exact(double X, double V) {
     double k_curr = rho - X, dk_curr = X / rho - 1.0;                     // K~_1
     double sum = k_prev + k_curr, sum_x = dk_prev + dk_curr;
     double v_power = 1.0;  // V^(n-1)
-    double factorial = 1.0;
-    for (int n = 2; n < 400; ++n) {
+    const auto& c = recursion_coefficients();
+    const double x_over_rho = X / rho, x2 = X * X;
+    for (int n = 2; n < recursion_terms; ++n) {
       v_power *= V;
-      factorial *= n;
-      const double k_next = (v_power * rho - (n - 1) * X * X * k_prev) / n;
-      const double dk_next = (v_power * X / rho - (n - 1) * (2.0 * X * k_prev + X * X * dk_prev)) / n;
-      const double term = k_next / factorial;
+      const double k_next = (v_power * rho - (n - 1) * x2 * k_prev) * c.inverse[n];
+      const double dk_next = (v_power * x_over_rho - (n - 1) * (2.0 * X * k_prev + x2 * dk_prev)) * c.inverse[n];
+      const double term = k_next * c.inverse_factorial[n];
       sum += term;
-      sum_x += dk_next / factorial;
+      sum_x += dk_next * c.inverse_factorial[n];
       k_prev = k_curr;
       dk_prev = dk_curr;
       k_curr = k_next;
@@ -302,9 +322,10 @@ void check_arguments(double X, double Y) {
                           "of the free-surface Green function), got X = 0, Y = 0");
 }
 
-}  // namespace
+}  // namespace deep_water_green
 
 DeepWaterIntegral deep_water_integral_exact(double X, double Y) {
+  using namespace deep_water_green;
   check_arguments(X, Y);
   const double V = -Y;
   const auto r = real_part_exact(X, V);
@@ -312,6 +333,7 @@ DeepWaterIntegral deep_water_integral_exact(double X, double Y) {
 }
 
 DeepWaterIntegral deep_water_integral(double X, double Y) {
+  using namespace deep_water_green;
   check_arguments(X, Y);
   const double V = -Y;
   const double rho = std::sqrt(X * X + V * V);  // X, V finite and >= 0 (checked): no overflow concern below 1e150
@@ -371,10 +393,15 @@ DeepWaterIntegral deep_water_integral(double X, double Y) {
 
 DeepWaterGreenFunction::DeepWaterGreenFunction(double omega, double g)
     : omega_(check::positive(omega, "omega", "rad/s")), nu_(omega * omega / check::positive(g, "g", "m/s^2")) {
-  tables();
+  deep_water_green::tables();
 }
 
 WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
+  const auto both = wave_part_pair(x, xi);
+  return {both.value, both.gradient};
+}
+
+WavePartPair DeepWaterGreenFunction::wave_part_pair(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const {
   if (!(x.z() <= 0.0) || !(xi.z() <= 0.0) || !x.allFinite() || !xi.allFinite())
     throw InvalidArgument("x and xi [m] must be finite points in the fluid (z <= 0), got x.z = " +
                           check::format_number(x.z()) + ", xi.z = " + check::format_number(xi.z()));
@@ -385,11 +412,13 @@ WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen
     throw InvalidArgument("x and xi [m] must not coincide on the free surface z = 0 (the logarithmic "
                           "singularity of G_wave), got both at z = 0 and R = 0");
   const auto f = deep_water_integral(X, Y);
-  WavePart w;
+  WavePartPair w;
   w.value = 2.0 * nu_ * f.value;
   const double scale = 2.0 * nu_ * nu_;
   const std::complex<double> horizontal = R > 0.0 ? scale * f.d_dX / R : std::complex<double>(0.0);
-  w.gradient << horizontal * dx, horizontal * dy, scale * f.d_dY;
+  const std::complex<double> vertical = scale * f.d_dY;
+  w.gradient << horizontal * dx, horizontal * dy, vertical;
+  w.source_gradient << -horizontal * dx, -horizontal * dy, vertical;
   return w;
 }
 
@@ -397,6 +426,7 @@ WavePart DeepWaterGreenFunction::wave_part(const Eigen::Vector3d& x, const Eigen
 
 namespace nami::bem::detail {
 void bessel_j01(double x, double& j0, double& j1) {
+  using namespace nami::bem::deep_water_green;
   if (x <= 28.0) {
     tables().bessel(x, j0, j1);
     return;

@@ -1,13 +1,15 @@
 // Assembly and solution of the panel method (include/nami/bem/solver.hpp).
 #include "nami/bem/solver.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <thread>
 
+#include "detail/dense_lu.hpp"
 #include "detail/format.hpp"
 #include "detail/rankine.hpp"
 #include "detail/symmetric_solve.hpp"
@@ -24,7 +26,7 @@
 
 namespace nami::bem {
 
-namespace {
+namespace solver {
 
 using Complex = std::complex<double>;
 
@@ -57,7 +59,7 @@ Incident incident(const Eigen::Vector3d& x, double k, double depth, double beta)
   return w;
 }
 
-}  // namespace
+}  // namespace solver
 
 std::string_view to_string(LidMode mode) {
   switch (mode) {
@@ -96,6 +98,7 @@ bool SolverOptions::IsValid(std::string* why) const {
 
 FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, std::span<const double> wave_directions,
                                 const Environment& env, const SolverOptions& options) {
+  using namespace solver;
   std::string why;
   if (!options.IsValid(&why)) throw InvalidArgument(why);
   const auto* limit = dynamic_cast<const LimitGreenFunction*>(&green);
@@ -159,13 +162,18 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const detail::RankineZones zones{options.near_radius, options.far_radius};
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double factor = -1.0 / (4.0 * pi);
-  // The integral over panel j of G and of grad_x G at the centroid of panel i.
-  auto panel_integrals = [&](std::size_t i, std::size_t j) {
+  // The integrals over panel j of 1/r + image/r1 and of their gradient at the centroid of panel i (exact or
+  // approximated by zones, rankine.hpp).
+  auto rankine_part = [&](std::size_t i, std::size_t j) {
     const Eigen::Vector3d& x = panels[i].geometry.centroid;
     const auto direct = detail::rankine(panels[j], x, zones, i == j);
     const auto mirror = detail::rankine(images[j], x, zones);
-    Complex value = direct.potential + image * mirror.potential;
-    Eigen::Vector3cd gradient = (direct.gradient + image * mirror.gradient).cast<Complex>();
+    return std::pair{Complex(direct.potential + image * mirror.potential), Eigen::Vector3cd((direct.gradient + image * mirror.gradient).cast<Complex>())};
+  };
+  // The integral over panel j of G and of grad_x G at the centroid of panel i.
+  auto panel_integrals = [&](std::size_t i, std::size_t j) {
+    auto [value, gradient] = rankine_part(i, j);
+    const Eigen::Vector3d& x = panels[i].geometry.centroid;
     for (const auto& q : wave_points[j]) {
       const auto w = green.wave_part(x, q.point);
       value += q.weight * w.value;
@@ -173,19 +181,37 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
     }
     return std::pair{value, gradient};
   };
-  auto influence = [&](std::size_t i, std::size_t j) {
-    const Eigen::Vector3d& ni = panels[i].geometry.normal;
-    // The jump of dphi/dn across a source sheet: +sigma/2 on the side the normal points to (the fluid, for the
-    // hull); the lid's zero normal velocity is imposed on its lower side, inside the body: -sigma/2.
+  // K_ij and S_ij from the integrals. The jump of dphi/dn across a source sheet: +sigma/2 on the side the normal
+  // points to (the fluid, for the hull); the lid's zero normal velocity is imposed on its lower side, inside the
+  // body: -sigma/2.
+  auto entry = [&](std::size_t i, std::size_t j, Complex value, const Eigen::Vector3cd& gradient) {
     const double jump = i < nb ? 0.5 : -0.5;
-    const auto [value, gradient] = panel_integrals(i, j);
-    return detail::Influence{factor * ni.cast<Complex>().dot(gradient) + (i == j ? jump : 0.0), factor * value};
+    return detail::Influence{factor * panels[i].geometry.normal.cast<Complex>().dot(gradient) + (i == j ? jump : 0.0), factor * value};
   };
+  auto influence = [&](std::size_t i, std::size_t j) {
+    const auto [value, gradient] = panel_integrals(i, j);
+    return entry(i, j, value, gradient);
+  };
+  // Reciprocity (one-point wave quadrature: the wave part at the two centroids): one Green-function evaluation for
+  // K_ij, S_ij and the mirrored K_i2j2, S_i2j2 (symmetric_solve.hpp), the 1/r integrals per entry.
+  auto reciprocal = [&](std::size_t i, std::size_t j, std::size_t i2, std::size_t j2, const Eigen::Vector3d& reflection) {
+    auto [value, gradient] = rankine_part(i, j);
+    auto [value2, gradient2] = rankine_part(i2, j2);
+    const auto w = green.wave_part_pair(panels[i].geometry.centroid, panels[j].geometry.centroid);
+    const double area = panels[j].geometry.area, area2 = panels[j2].geometry.area;
+    value += area * w.value;
+    gradient += area * w.gradient;
+    value2 += area2 * w.value;
+    gradient2 += area2 * (reflection.cast<Complex>().cwiseProduct(w.source_gradient));
+    return std::array<detail::Influence, 2>{entry(i, j, value, gradient), entry(i2, j2, value2, gradient2)};
+  };
+  const bool use_reciprocity = !limit && options.wave_quadrature == 1;
   const bool use_symmetry = options.symmetry == SymmetryMode::automatic;
   const PanelSymmetry symmetry = find_symmetry(mesh.panels, lid, use_symmetry, use_symmetry);
   result.symmetry_x = symmetry.x_plane;
   result.symmetry_y = symmetry.y_plane;
-  const auto solution = detail::solve_by_symmetry(symmetry, nb, V, threads, influence);
+  const auto solution = use_reciprocity ? detail::solve_by_symmetry(symmetry, nb, V, threads, influence, reciprocal)
+                                        : detail::solve_by_symmetry(symmetry, nb, V, threads, influence);
   const Eigen::MatrixXcd& sigma = solution.sigma;
   const Eigen::MatrixXcd& phi = solution.phi;  // potentials at the hull's centroids, per unit velocity / per psi
 
@@ -300,17 +326,42 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
   out.environment = env;
   out.options = options;
   out.panels = mesh.size();
-  for (double w : omegas) {
+  for (double w : omegas)
+    if ((w == 0.0 || std::isinf(w)) && !env.is_deep())
+      check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
+  auto one_frequency = [&](double w, const SolverOptions& o) {
     if (w == 0.0 || std::isinf(w)) {
-      if (!env.is_deep())
-        check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
       const LimitGreenFunction g(w == 0.0 ? LimitGreenFunction::Limit::zero_frequency : LimitGreenFunction::Limit::infinite_frequency);
-      out.frequencies.push_back(solve_frequency(mesh, g, wave_directions, env, options));
-    } else {
-      const auto g = green_function(w, env);
-      out.frequencies.push_back(solve_frequency(mesh, *g, wave_directions, env, options));
+      return solve_frequency(mesh, g, wave_directions, env, o);
     }
+    const auto g = green_function(w, env);
+    return solve_frequency(mesh, *g, wave_directions, env, o);
+  };
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 1 || omegas.size() < static_cast<std::size_t>(threads)) {
+    for (double w : omegas) out.frequencies.push_back(one_frequency(w, options));
+    return out;
   }
+  // At least as many frequencies as threads: the frequencies in parallel, one thread each (the same results: a
+  // solve does not depend on its thread count; memory: one frequency's matrices per thread). One LAPACK thread
+  // set here, around the parallel region (detail::LapackThreads), and errors carried back to this thread.
+  SolverOptions single = options;
+  single.threads = 1;
+  std::vector<FrequencyResult> results(omegas.size());
+  std::vector<std::exception_ptr> errors(omegas.size());
+  {
+    const detail::LapackThreads lapack_threads(1);
+    detail::run_in_threads(omegas.size(), threads, [&](std::size_t f) {
+      try {
+        results[f] = one_frequency(omegas[f], single);
+      } catch (...) {
+        errors[f] = std::current_exception();
+      }
+    });
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  out.frequencies = std::move(results);
   return out;
 }
 
