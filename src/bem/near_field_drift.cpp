@@ -18,10 +18,16 @@ namespace near_field_drift_detail {
 
 using Vector3c = Eigen::Vector3cd;
 
+// a x b of complex vectors. Not Eigen's a.cross(b): for complex scalars Eigen returns conj(a x b)
+// (Eigen/src/Geometry/OrthoMethods.h), which turned the rotation's displacement alpha x r into conj(alpha) x r.
+Vector3c plain_cross(const Vector3c& a, const Vector3c& b) {
+  return {a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0)};
+}
+
 // <a b> for complex amplitudes of Re{a e^{-i omega t}}.
 double mean(Complex a, Complex b) { return 0.5 * (a * std::conj(b)).real(); }
 // <a x b> and <a . b> of complex vectors.
-Eigen::Vector3d mean_cross(const Vector3c& a, const Vector3c& b) { return 0.5 * a.cross(b.conjugate()).real(); }
+Eigen::Vector3d mean_cross(const Vector3c& a, const Vector3c& b) { return 0.5 * plain_cross(a, b.conjugate()).real(); }
 double mean_dot(const Vector3c& a, const Vector3c& b) { return 0.5 * (a.array() * b.conjugate().array()).sum().real(); }
 
 Vector6d generalised(const Eigen::Vector3d& force, const Eigen::Vector3d& moment) {
@@ -52,8 +58,8 @@ auto waterplane_integral(const MeshHydrostatics& h, const F& f) -> std::decay_t<
 Vector6d hydrostatic_part(const MeshHydrostatics& h, const Vector3c& xi, const Vector3c& alpha, const Eigen::Vector3d& c, const Environment& env) {
   const double rg = env.rho * env.g;
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
-  const Vector3c alpha_ez = alpha.cross(ez.cast<Complex>());
-  auto displacement = [&](const Eigen::Vector3d& r) -> Vector3c { return xi + alpha.cross(r.cast<Complex>()); };
+  const Vector3c alpha_ez = plain_cross(alpha, ez.cast<Complex>());
+  auto displacement = [&](const Eigen::Vector3d& r) -> Vector3c { return xi + plain_cross(alpha, r.cast<Complex>()); };
   // <X^(2)> = <alpha (alpha . r) - r |alpha|^2> / 2.
   auto second_order = [&](const Eigen::Vector3d& r) -> Eigen::Vector3d {
     const Complex alpha_r = (alpha.array() * r.cast<Complex>().array()).sum();
@@ -116,7 +122,7 @@ NearFieldDrift near_field_drift(const Mesh& mesh, const FrequencyResult& r, std:
   const Eigen::VectorXcd u = r.hull_velocity.col(column) + r.hull_velocity.leftCols(6) * velocity_amplitudes;
   const auto geometry = mesh.geometry();
   auto normal6 = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& n) { return generalised(n, (x - c).cross(n)); };
-  auto displacement = [&](const Eigen::Vector3d& x) -> Vector3c { return xi + alpha.cross((x - c).cast<Complex>()); };
+  auto displacement = [&](const Eigen::Vector3d& x) -> Vector3c { return xi + plain_cross(alpha, (x - c).cast<Complex>()); };
 
   NearFieldDrift out;
   for (const auto& s : waterline_segments(mesh)) {
@@ -156,19 +162,14 @@ NearFieldDrift near_field_drift(const Mesh& mesh, const FrequencyResult& r, std:
 
 void add_near_field_drift(BemResults& results, const Mesh& mesh) {
   const auto& c = results.options.rotation_centre;
+  const auto headings = static_cast<Eigen::Index>(results.wave_directions.size());
   for (auto& f : results.frequencies) {
-    if (!(f.omega > 0) || std::isinf(f.omega) || f.hull_potential.size() == 0) continue;
-    const auto headings = static_cast<Eigen::Index>(results.wave_directions.size());
-    f.drift_force_near_field_fixed = Eigen::MatrixXd::Zero(headings, 6);
-    const bool floating = f.raos.rows() == headings;
-    f.drift_force_near_field = floating ? Eigen::MatrixXd::Zero(headings, 6) : Eigen::MatrixXd();
+    if (!(f.omega > 0) || std::isinf(f.omega) || f.hull_potential.size() == 0 || f.raos.rows() != headings) continue;
+    f.drift_force_near_field = Eigen::MatrixXd::Zero(headings, 6);
     for (Eigen::Index h = 0; h < headings; ++h) {
-      const auto heading = static_cast<std::size_t>(h);
-      f.drift_force_near_field_fixed.row(h) = near_field_drift(mesh, f, heading, nullptr, results.environment, c).total().transpose();
-      if (floating) {
-        const Eigen::VectorXcd xi = f.raos.row(h).transpose();
-        f.drift_force_near_field.row(h) = near_field_drift(mesh, f, heading, &xi, results.environment, c).total().transpose();
-      }
+      const Eigen::VectorXcd xi = f.raos.row(h).transpose();
+      f.drift_force_near_field.row(h) =
+          near_field_drift(mesh, f, static_cast<std::size_t>(h), &xi, results.environment, c).total().transpose();
     }
   }
 }

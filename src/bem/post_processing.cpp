@@ -7,6 +7,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/error.hpp"
 #include "nami/bem/kochin.hpp"
+#include "nami/bem/near_field_drift.hpp"
 
 namespace nami::bem {
 
@@ -81,6 +82,7 @@ void add_raos(BemResults& results, const Mesh& mesh, const RigidBody& body) {
   for (auto& f : results.frequencies)
     if (f.omega > 0 && std::isfinite(f.omega)) f.raos = raos(f, M, C, body);
   add_drift_forces(results);  // the freely floating body's far-field drift from these motions
+  add_near_field_drift(results, mesh);  // and its near-field drift, where the solver kept the hull flow
 }
 
 }  // namespace nami::bem
