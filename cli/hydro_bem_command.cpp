@@ -245,13 +245,13 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
   app->add_option("--cog", o->cog, "centre of gravity x,y,z [m] (mesh frame; default 0,0,0)");
   app->add_option("--gyradius", o->gyradius, "radii of gyration kx,ky,kz about the centre of gravity [m]");
   app->add_flag("--near-field", o->near_field,
-               "also the near-field mean drift of the fixed body by pressure integration with the waterline term (Pinkster 1980) "
-               "in all six dofs [N/m^2, N m/m^2 per unit wave amplitude squared, moments about the rotation centre]: "
-               "drift_force_near_field_fixed (the floating body's is not verified yet and not output); keeps the hull flow "
-               "(about 2.5 times the memory)");
+               "also the near-field mean drift by pressure integration with the waterline term (Pinkster 1980) in all six dofs "
+               "[N/m^2, N m/m^2 per unit wave amplitude squared, moments about the rotation centre]: drift_force_near_field_fixed "
+               "of the fixed body and, with --mass, drift_force_near_field of the freely floating body (its rotation completed "
+               "to second order about the rotation centre); keeps the hull flow (about 2.5 times the memory)");
   app->add_option("--format", o->format,
                   "text | json (xarray dict) | csv | netcdf (capytaine layout; needs -o) | wamit (WAMIT v7 numeric files PREFIX.1, .2 "
-                  "Haskind, .3 pressure, .4 RAOs, .8 momentum drift, .9 pressure drift (--near-field, without mass), .hst (with mass); needs -o PREFIX)")
+                  "Haskind, .3 pressure, .4 RAOs, .8 momentum drift, .9 pressure drift (--near-field; floating with --mass), .hst (with mass); needs -o PREFIX)")
       ->capture_default_str();
   app->add_option("--ulen", o->ulen, "WAMIT's length scale ULEN [m] of the non-dimensional --format wamit files")->capture_default_str();
   app->add_option("-o,--output", o->output, "write to this file (atomically) instead of stdout");

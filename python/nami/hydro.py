@@ -80,11 +80,12 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, d
     Yaw): drift_force_fixed[omega, wave_direction, drift_dof] of the body held fixed and, when mass is given,
     drift_force of the freely floating body, both real, per unit wave amplitude squared [N/m^2 (Surge, Sway),
     N m/m^2 (Yaw about the rotation centre's vertical axis)]; NaN at omega = 0 and inf (not computed there).
-    With near_field=True also the near-field mean drift of the fixed body (pressure integration with the waterline
-    term, Pinkster 1980) in all six dofs: drift_force_near_field_fixed[omega, wave_direction, influenced_dof] per unit
-    wave amplitude squared [N/m^2 (Surge, Sway, Heave), N m/m^2 (Roll, Pitch, Yaw about the rotation centre)]; NaN at
-    omega = 0 and inf. It keeps the flow on the hull (about 2.5 times the solver's memory). The floating body's
-    near-field drift is not output yet (not verified: docs/verification.md).
+    With near_field=True also the near-field mean drift (pressure integration with the waterline term, Pinkster
+    1980) in all six dofs: drift_force_near_field_fixed[omega, wave_direction, influenced_dof] of the fixed body and,
+    when mass is given, drift_force_near_field of the freely floating body (its rotation completed to second order
+    about rotation_centre), per unit wave amplitude squared [N/m^2 (Surge, Sway, Heave), N m/m^2 (Roll, Pitch, Yaw
+    about the rotation centre)]; NaN at omega = 0 and inf. It keeps the flow on the hull (about 2.5 times the
+    solver's memory).
 
     mesh: a WAMIT .gdf or Nemoh .dat file [m]; or body: "hemisphere:R", "sphere:R,z_centre",
     "cylinder:R,draft" or "box:L,B,draft" [m] meshed with panels of about panel_size [m]. Frame: z up,

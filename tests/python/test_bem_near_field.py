@@ -18,17 +18,32 @@ def test_near_field_drift_layout_and_far_field_agreement():
     volume = 2 * math.pi * a ** 3 / 3
     ds = hydro.bem([0.0, math.sqrt(g / a)], [0.0], body="hemisphere:1.0", panel_size=0.3, rho=rho, g=g,
                    mass=rho * volume, cog=(0.0, 0.0, -0.3), gyradius=(0.5, 0.5, 0.6), near_field=True)
-    assert "drift_force_near_field" not in ds  # the floating body's is not output (not verified)
     for name, far in (("drift_force_near_field_fixed", "drift_force_fixed"),):
         v = ds[name]
         assert v.dims == ("omega", "wave_direction", "influenced_dof")
         assert "N/m^2" in v.attrs["units"] and "N m/m^2" in v.attrs["units"]
         assert np.isnan(v.values[0]).all()  # omega = 0: not computed
         surge = float(v.sel(influenced_dof="Surge")[1, 0])
-        assert surge == pytest.approx(float(ds[far][1, 0, 0]), rel=0.026)  # measured +2.4 % (lid auto; docs/verification.md); bound + a tenth
+        assert surge == pytest.approx(float(ds[far][1, 0, 0]), rel=0.026)  # fixed: measured +2.4 % (lid auto; docs/verification.md); bound + a tenth
         assert abs(float(v.sel(influenced_dof="Sway")[1, 0])) < 1e-6 * abs(surge)
+    assert ds["drift_force_near_field"].dims == ("omega", "wave_direction", "influenced_dof")
     plain = hydro.bem([1.0], [0.0], body="hemisphere:1.0", panel_size=0.5)
     assert "drift_force_near_field_fixed" not in plain
+
+
+def test_floating_near_field_drift_against_far_field():
+    """The freely floating hemisphere (G 0.3 m below the waterplane, pitch resonance well below K a = 2), no lid:
+    near/far - 1 in surge measured -8.7 % at panel_size 0.3 and -5.2 % at 0.2 (docs/verification.md, "Issue 10
+    (nearfloat)"); bound the coarse value plus a tenth. Sway in beam seas is surge in head seas turned."""
+    a, rho, g = 1.0, 1000.0, 9.81
+    ds = hydro.bem([math.sqrt(2 * g / a)], [0.0, math.pi / 2], body="hemisphere:1.0", panel_size=0.3, rho=rho, g=g,
+                   mass=rho * 2 * math.pi * a ** 3 / 3, cog=(0.0, 0.0, -0.3), gyradius=(0.71, 0.71, 0.77), near_field=True,
+                   lid="off")
+    near = ds["drift_force_near_field"]
+    assert "freely floating" in near.attrs["description"]
+    surge = float(near.sel(influenced_dof="Surge")[0, 0])
+    assert surge == pytest.approx(float(ds["drift_force"][0, 0, 0]), rel=0.096)
+    assert float(near.sel(influenced_dof="Sway")[0, 1]) == pytest.approx(surge, rel=1e-9)
 
 
 @pytest.mark.skipif(not CLI, reason="NAMI_CLI is not set (the CLI was not built)")
@@ -41,7 +56,8 @@ def test_cli_wamit_files(tmp_path):
     assert r.returncode == 0, r.stderr
     for extension in (".1", ".2", ".3", ".4", ".8", ".hst"):
         assert (tmp_path / ("hemi" + extension)).exists(), extension
-    assert not (tmp_path / "hemi.9").exists()  # .9 of the floating body: not computed (only the fixed body's)
+    nine = [line.split() for line in (tmp_path / "hemi.9").read_text().splitlines()]  # .9 of the floating body
+    assert len(nine) == 6 and all(len(x) == 8 for x in nine)
     one = [line.split() for line in (tmp_path / "hemi.1").read_text().splitlines()]
     assert [float(x[0]) for x in one[::36]] == [-1.0, pytest.approx(math.pi), 0.0]  # PER: omega = 0, 2, inf
     assert len(one[0]) == 4 and len(one[36]) == 5

@@ -1,8 +1,9 @@
 // The near-field mean drift force and moment of the panel method: direct integration of the second-order
 // mean pressure over the mean wetted surface and the waterline (Pinkster 1980; Faltinsen 1990, ch. 5; WAMIT
 // User Manual v7, the mean drift by pressure integration of its .9 file), in all six dofs, for the fixed and the
-// freely floating body; docs/theory/drift_force.md, section 4. Verified for the fixed body; the moving body's result
-// fails the rotating-sphere identity (docs/verification.md, "Issue 10: near-field drift") and is not output yet.
+// freely floating body; docs/theory/drift_force.md, section 4; docs/verification.md, "Issue 10: near-field drift" and
+// "Issue 10 (nearfloat)". The rotation is completed to second order about the rotation centre c (the RAOs' reference
+// point): the horizontal drift does not depend on c, the heave force, roll and pitch moments do (section 4).
 //
 // Per unit wave amplitude squared, time averages <a b> = Re(a conj(b)) / 2 of complex amplitudes of
 // Re{X e^{-i omega t}}, n the normal out of the body, N = (n, (x - c) x n) the generalised normal about the
@@ -59,8 +60,9 @@ struct NearFieldDrift {
 NearFieldDrift near_field_drift(const Mesh& mesh, const FrequencyResult& result, std::size_t heading, const Eigen::VectorXcd* motion,
                                 const Environment& environment, const Eigen::Vector3d& centre);
 
-/// Fills FrequencyResult::drift_force_near_field_fixed at every finite omega > 0 of `results` (solved on `mesh`
-/// with SolverOptions::hull_flow) and drift_force_near_field where the RAOs exist.
+/// Fills FrequencyResult::drift_force_near_field, the freely floating body's near-field drift, at every finite
+/// omega > 0 of `results` solved on `mesh` with SolverOptions::hull_flow and with RAOs (add_raos calls it); the
+/// fixed body's drift_force_near_field_fixed is the solver's.
 void add_near_field_drift(BemResults& results, const Mesh& mesh);
 
 }  // namespace nami::bem

@@ -34,7 +34,9 @@ Matrix6d hydrostatic_stiffness(const MeshHydrostatics& hydrostatics, const Rigid
 Eigen::MatrixXcd raos(const FrequencyResult& result, const Matrix6d& mass, const Matrix6d& stiffness, const RigidBody& body);
 
 /// Fills FrequencyResult::raos at every finite omega > 0 of `results` (the limits keep none), with the
-/// mass matrix of `body` and the hydrostatic stiffness of `mesh`, both about the solver's rotation centre.
+/// mass matrix of `body` and the hydrostatic stiffness of `mesh`, both about the solver's rotation centre, then the
+/// freely floating body's far-field drift (drift_force) and, where the solver kept the hull flow, its near-field drift
+/// (drift_force_near_field, near_field_drift.hpp).
 void add_raos(BemResults& results, const Mesh& mesh, const RigidBody& body);
 
 }  // namespace nami::bem
