@@ -227,8 +227,8 @@ RigidBody floating_hemisphere(const Mesh& mesh) {
 
 // The freely floating hemisphere (a = 1 m, G 0.3 m below the waterplane, gyradii 0.71, 0.71, 0.77 m), K a = 2, no
 // lid: near field (add_raos fills drift_force_near_field) against the far field of the same RAOs; sway in beam seas is
-// surge in head seas turned. Measured near/far - 1: -16.7 % (64 panels), -5.2 % (256), -1.3 % (1024; docs/verification.md,
-// where K a = 1, near the heave resonance, converges more slowly). Bounds: measured plus a tenth.
+// surge in head seas turned. Measured near/far - 1: -16.5 % (64 panels), -5.1 % (256), -1.3 % (1024), -0.57 % (2304;
+// docs/verification.md, where K a = 1, near the heave resonance, converges more slowly). Bounds: measured plus a tenth.
 TEST(NearFieldDrift, FloatingHemisphereNearFieldTendsToTheFarField) {
   const double omega = std::sqrt(2.0 * deep.g);
   double previous = 1.0;
@@ -243,7 +243,7 @@ TEST(NearFieldDrift, FloatingHemisphereNearFieldTendsToTheFarField) {
     const auto& f = r.frequencies[0];
     ASSERT_EQ(f.drift_force_near_field.rows(), 2);
     const double surge = f.drift_force_near_field(0, 0), departure = std::abs(surge / f.drift_force(0, 0) - 1);
-    EXPECT_LT(departure, level == 1 ? 0.184 : 0.058) << surge << " vs " << f.drift_force(0, 0);
+    EXPECT_LT(departure, level == 1 ? 0.182 : 0.057) << surge << " vs " << f.drift_force(0, 0);
     EXPECT_LT(departure, previous);
     previous = departure;
     EXPECT_TRUE(near_relative(f.drift_force_near_field(1, 1), surge, 1e-6));
