@@ -18,6 +18,7 @@ main_job_packages=(
   build-essential cmake ninja-build git pkg-config ccache
   libeigen3-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libfmt-dev
   libnetcdf-dev netcdf-bin zlib1g-dev
+  libopenblas-dev
   gnuplot-nox
 )
 # Tests (GoogleTest, the Python package, headless Chromium for the HTML report), benchmarks, and the
