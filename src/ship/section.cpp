@@ -9,6 +9,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <mutex>
+#include <optional>
 
 #include "hydro/detail/edge_basis.hpp"
 #include "nami/core/check.hpp"
@@ -181,6 +183,15 @@ struct SectionSolver::Impl {
   // The frequency-independent Rankine parts of the influence rows computed below (starboard rows only), once per
   // section: int ln r ds and int d/dn ln r ds over panel j from row point i, and the same over the image panel.
   Eigen::MatrixXd log_direct, log_image, normal_direct, normal_image;
+  // The heave system's wave part as a series in K for K zeta_max <= low_frequency_limit (see heave_series()), built on
+  // the first low-frequency heave_radiation() call.
+  struct HeaveSeries {
+    double k_max = 0.0;                     // [rad/m]
+    std::vector<Eigen::MatrixXcd> d, s;     // D and S coefficients of K^m
+    std::vector<Eigen::MatrixXd> d_log, s_log;  // ... of K^m ln K (real)
+  };
+  mutable std::once_flag heave_series_once;
+  mutable HeaveSeries heave_series_data;
 
   [[nodiscard]] Eigen::Index rows() const { return static_cast<Eigen::Index>(panels.size() + interior.size()); }
   // Rows of the starboard half: panels 0 .. n/2 - 1 and interior points 0 .. m/2 - 1; the port rows are their mirrors.
@@ -210,43 +221,181 @@ struct SectionSolver::Impl {
     }
   }
 
+  // The influence coefficients of panel j at row point i for K (inf: phi = 0 on z = 0): D (dG/dn_q, with pi on the
+  // diagonal) and S (G), the Rankine parts from the tables and the wave part W by Gauss-Legendre on the panel.
+  void entry(Eigen::Index i, Eigen::Index j, const detail::WaveNumber* K, const hydro::detail::GaussRule& gauss, Complex& d, Complex& s) const {
+    const auto [py, pz] = row_point(i);
+    const detail::SectionPanel& q = panels[static_cast<std::size_t>(j)];
+    const double sign = K ? 1.0 : -1.0;  // G = ln r + ln r' + W, or ln r - ln r' at K = inf
+    d = normal_direct(i, j) + sign * normal_image(i, j);
+    s = log_direct(i, j) + sign * log_image(i, j);
+    if (K) {
+      for (std::size_t g = 0; g < gauss.x.size(); ++g) {
+        const double t = 0.5 * (1.0 + gauss.x[g]);
+        const double qy = q.ay + t * (q.by - q.ay), qz = q.az + t * (q.bz - q.az);
+        const auto W = detail::green_remainder(*K, py, pz, qy, qz);
+        const double w = 0.5 * gauss.w[g] * q.length;
+        s += w * W.value;
+        d += w * (W.dy_q * q.ny + W.dz_q * q.nz);
+      }
+    }
+    if (i == j) d += pi;
+  }
+
   // Influence matrices for K (inf: phi = 0 on z = 0). Rows: contour points then interior points.
   void matrices(double K, Eigen::MatrixXcd& D, Eigen::MatrixXcd& S) const {
     const auto n = static_cast<Eigen::Index>(panels.size());
     const auto m = static_cast<Eigen::Index>(interior.size());
-    const bool finite = std::isfinite(K);
+    const std::optional<detail::WaveNumber> wave = std::isfinite(K) ? std::optional<detail::WaveNumber>(detail::WaveNumber(K)) : std::nullopt;
     D.setZero(n + m, n);
     S.setZero(n + m, n);
     const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
     // The section is symmetric: rows of the starboard half are computed, the port rows are their mirror images,
     // D(i', j') = D(i, j) with j' = n - 1 - j.
     auto mirror_row = [n, m](Eigen::Index i) { return i < n ? n - 1 - i : n + (m - 1 - (i - n)); };
-    const double sign = finite ? 1.0 : -1.0;  // G = ln r + ln r' + W, or ln r - ln r' at K = inf
     for (Eigen::Index i = 0; i < n + m; ++i) {
       if (!computed_row(i)) continue;
-      const auto [py, pz] = row_point(i);
       const Eigen::Index im = mirror_row(i);
       for (Eigen::Index j = 0; j < n; ++j) {
-        const detail::SectionPanel& q = panels[j];
-        Complex d = normal_direct(i, j) + sign * normal_image(i, j);
-        Complex s = log_direct(i, j) + sign * log_image(i, j);
-        if (finite) {
-          for (std::size_t g = 0; g < gauss.x.size(); ++g) {
-            const double t = 0.5 * (1.0 + gauss.x[g]);
-            const double qy = q.ay + t * (q.by - q.ay), qz = q.az + t * (q.bz - q.az);
-            const auto W = detail::green_remainder(K, py, pz, qy, qz);
-            const double w = 0.5 * gauss.w[g] * q.length;
-            s += w * W.value;
-            d += w * (W.dy_q * q.ny + W.dz_q * q.nz);
-          }
-        }
-        if (i == j) d += pi;
+        Complex d, s;
+        entry(i, j, wave ? &*wave : nullptr, gauss, d, s);
         D(i, j) = d;
         S(i, j) = s;
         D(im, n - 1 - j) = d;
         S(im, n - 1 - j) = s;
       }
     }
+  }
+
+  // The wave part W of the heave system (the starboard rows, columns j and n - 1 - j added, as heave_potential())
+  // as a power series in K (docs/theory/ship.md, "Low frequencies: the influence matrices as series in K"): with
+  // w = K zeta, zeta = (z_p + z_q) + i |y_p - y_q|, ln w = ln K + ln zeta and a(x) = e^x (-gamma - S(x)) = sum alpha_m x^m,
+  //   H = a(w) + (1 - e^w) ln w,  H' = a(w) - e^w ln w,  e^w = sum K^m zeta^m / m!,
+  // every entry of W, dW/dy_q and dW/dz_q is sum_m K^m (u_m + v_m ln K) with u_m complex and v_m real, frequency-free
+  // coefficients summed once per section. Truncated at m = low_frequency_terms - 1 for K zeta_max <= 1, the first
+  // neglected term is below 1 / 20! ~ 4e-19 of the entries.
+  static constexpr double low_frequency_limit = 1.0;  // K zeta_max
+  static constexpr int low_frequency_terms = 20;
+
+  const HeaveSeries& heave_series() const {
+    std::call_once(heave_series_once, [this] {
+      const auto n = static_cast<Eigen::Index>(panels.size());
+      const auto m = static_cast<Eigen::Index>(interior.size());
+      const Eigen::Index half = n / 2, rows_half = half + m / 2;
+      constexpr int M = low_frequency_terms;
+      // alpha_m by the Cauchy product of e^x and -gamma - S(x), S(x) = sum_{n>=1} (-x)^n / (n n!), in long double.
+      std::array<long double, M + 1> alpha{}, inv_factorial{};
+      {
+        std::array<long double, M + 1> series{};
+        long double f = 1.0L;
+        for (int k = 0; k <= M; ++k) {
+          if (k > 0) f /= k;
+          inv_factorial[static_cast<std::size_t>(k)] = f;
+          series[static_cast<std::size_t>(k)] = k == 0 ? -0.577215664901532860606512090082402431L : -((k % 2 == 0) ? 1.0L : -1.0L) * f / k;
+        }
+        for (int k = 0; k <= M; ++k)
+          for (int j = 0; j <= k; ++j) alpha[static_cast<std::size_t>(k)] += inv_factorial[static_cast<std::size_t>(j)] * series[static_cast<std::size_t>(k - j)];
+      }
+      HeaveSeries out;
+      out.d.assign(M + 1, Eigen::MatrixXcd::Zero(rows_half, half));
+      out.s.assign(M + 1, Eigen::MatrixXcd::Zero(rows_half, half));
+      out.d_log.assign(M + 1, Eigen::MatrixXd::Zero(rows_half, half));
+      out.s_log.assign(M + 1, Eigen::MatrixXd::Zero(rows_half, half));
+      const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
+      double zeta_max = 0.0;
+      std::array<Complex, M + 1> e{}, p{}, q{};  // e_m = zeta^m / m!; H' = sum K^m (p_m + q_m ln K)
+      for (Eigen::Index r = 0; r < rows_half; ++r) {
+        const Eigen::Index i = r < half ? r : n + (r - half);
+        const auto [py, pz] = row_point(i);
+        for (Eigen::Index j = 0; j < half; ++j)
+          for (const Eigen::Index column : {j, n - 1 - j}) {
+            const detail::SectionPanel& panel = panels[static_cast<std::size_t>(column)];
+            for (std::size_t g = 0; g < gauss.x.size(); ++g) {
+              const double t = 0.5 * (1.0 + gauss.x[g]);
+              const double qy = panel.ay + t * (panel.by - panel.ay), qz = panel.az + t * (panel.bz - panel.az);
+              const double weight = 0.5 * gauss.w[g] * panel.length;
+              const Complex zeta(pz + qz, std::abs(py - qy));
+              const double sgn = py > qy ? 1.0 : (py < qy ? -1.0 : 0.0);
+              zeta_max = std::max(zeta_max, std::abs(zeta));
+              const Complex log_zeta = std::log(zeta);
+              Complex power = 1.0;
+              for (int k = 0; k <= M; ++k) {
+                e[k] = power * static_cast<double>(inv_factorial[static_cast<std::size_t>(k)]);
+                p[k] = static_cast<double>(alpha[static_cast<std::size_t>(k)]) * power - e[k] * log_zeta;
+                q[k] = -e[k];
+                power *= zeta;
+              }
+              for (int k = 0; k <= M; ++k) {
+                // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
+                const Complex hp = k == 0 ? Complex(static_cast<double>(alpha[0]), 0.0) : p[k];
+                const double hq = k == 0 ? 0.0 : q[k].real();
+                out.s[k](r, j) += weight * (-2.0 * hp.real() - 2.0 * pi * I * e[k]);
+                out.s_log[k](r, j) += weight * (-2.0 * hq + (k == 0 ? 2.0 : 0.0));
+                if (k + 1 <= M) {
+                  // dz_q = dY = -2 K Re H' - 2 pi i K e^w;  dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w): K^{k+1} terms.
+                  const Complex dz = -2.0 * p[k].real() - 2.0 * pi * I * e[k];
+                  const Complex dy = -sgn * (2.0 * p[k].imag() + 2.0 * pi * e[k]);
+                  const double dz_log = -2.0 * q[k].real(), dy_log = -sgn * 2.0 * q[k].imag();
+                  out.d[k + 1](r, j) += weight * (dy * panel.ny + dz * panel.nz);
+                  out.d_log[k + 1](r, j) += weight * (dy_log * panel.ny + dz_log * panel.nz);
+                }
+              }
+            }
+          }
+      }
+      out.k_max = low_frequency_limit / zeta_max;
+      heave_series_data = std::move(out);
+    });
+    return heave_series_data;
+  }
+
+  // Heave alone: its potential is symmetric, phi_j = phi_{n-1-j}, so the rows of the starboard half (panels 0 ..
+  // n/2 - 1 and interior points 0 .. m/2 - 1) with the columns j and n - 1 - j added are the whole system (the port
+  // rows repeat them); the least-squares solution is the same (its residual is half the whole one for every symmetric
+  // phi). Returns the n/2 potentials of the starboard panels.
+  Eigen::VectorXcd heave_potential(double K) const {
+    const auto n = static_cast<Eigen::Index>(panels.size());
+    const auto m = static_cast<Eigen::Index>(interior.size());
+    const Eigen::Index half = n / 2, rows_half = half + m / 2;
+    const detail::WaveNumber wave(K);
+    const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
+    Eigen::MatrixXcd D(rows_half, half), S(rows_half, half);
+    const bool series = options.low_frequency_series && K > 0.0 && K <= heave_series().k_max;
+    if (series) {
+      // Rankine parts of both columns, then sum_m K^m (u_m + v_m ln K).
+      const HeaveSeries& hs = heave_series();
+      for (Eigen::Index r = 0; r < rows_half; ++r) {
+        const Eigen::Index i = r < half ? r : n + (r - half);
+        for (Eigen::Index j = 0; j < half; ++j) {
+          const Eigen::Index jm = n - 1 - j;
+          D(r, j) = normal_direct(i, j) + normal_image(i, j) + normal_direct(i, jm) + normal_image(i, jm) + (i == j || i == jm ? pi : 0.0);
+          S(r, j) = log_direct(i, j) + log_image(i, j) + log_direct(i, jm) + log_image(i, jm);
+        }
+      }
+      const double log_K = std::log(K);
+      double power = 1.0;
+      for (std::size_t k = 0; k < hs.d.size(); ++k) {
+        D += power * (hs.d[k] + log_K * hs.d_log[k].cast<Complex>());
+        S += power * (hs.s[k] + log_K * hs.s_log[k].cast<Complex>());
+        power *= K;
+      }
+    } else {
+      for (Eigen::Index r = 0; r < rows_half; ++r) {
+        const Eigen::Index i = r < half ? r : n + (r - half);
+        for (Eigen::Index j = 0; j < half; ++j) {
+          Complex d1, s1, d2, s2;
+          entry(i, j, &wave, gauss, d1, s1);
+          entry(i, n - 1 - j, &wave, gauss, d2, s2);
+          D(r, j) = d1 + d2;
+          S(r, j) = s1 + s2;
+        }
+      }
+    }
+    Eigen::VectorXcd V(half);
+    for (Eigen::Index j = 0; j < half; ++j) V(j) = panels[static_cast<std::size_t>(j)].n[heave];
+    const Eigen::VectorXcd rhs = S * V;
+    if (m == 0) return D.partialPivLu().solve(rhs);
+    return D.colPivHouseholderQr().solve(rhs);
   }
 
   // Potentials on the panels for the right-hand sides V (panels x problems).
@@ -374,6 +523,21 @@ std::vector<SectionResult> SectionSolver::solve(std::span<const double> omega) c
   out.reserve(omega.size());
   for (double w : omega) out.push_back(solve(w));
   return out;
+}
+
+HeaveCoefficients SectionSolver::heave_radiation(double omega) const {
+  check::positive(omega, "omega", "rad/s");
+  const auto& im = *impl_;
+  const double K = omega * omega / im.environment.g;
+  const Eigen::VectorXcd phi = im.heave_potential(K);
+  if (!phi.allFinite()) throw NumericalError("section solver: non-finite heave potential at omega = " + check::format_number(omega) + " rad/s");
+  Complex sum = 0.0;  // int phi n_3 ds over the whole contour: twice the starboard half
+  for (Eigen::Index j = 0; j < phi.size(); ++j) {
+    const detail::SectionPanel& p = im.panels[static_cast<std::size_t>(j)];
+    sum += phi(j) * p.n[heave] * p.length;
+  }
+  const Complex f = -2.0 * im.environment.rho * sum;  // A_33 + i B_33 / omega
+  return {f.real(), omega * f.imag()};
 }
 
 Matrix3 SectionSolver::infinite_frequency_added_mass() const {

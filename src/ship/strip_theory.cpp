@@ -138,9 +138,9 @@ StripTheory::Sectional StripTheory::sectional(double omega_e) const {
   s.b33.assign(hull_.x.size(), 0.0);
   run_in_parallel(hull_.x.size(), options_.threads, [&](std::size_t i) {
     if (solver_index_[i] < 0) return;
-    const auto r = solvers_[static_cast<std::size_t>(solver_index_[i])].solve(w);
-    s.a33[i] = r.added_mass[heave][heave];
-    s.b33[i] = r.radiation_damping[heave][heave];
+    const auto r = solvers_[static_cast<std::size_t>(solver_index_[i])].heave_radiation(w);
+    s.a33[i] = r.added_mass;
+    s.b33[i] = r.radiation_damping;
   });
   return s;
 }
@@ -164,9 +164,9 @@ StripTheory::SectionalTable StripTheory::tabulate(double omega_low, double omega
     const std::size_t i = task % stations, p = task / stations;
     if (solver_index_[i] < 0) return;
     const double w = p + 1 == static_cast<std::size_t>(points) ? hi : std::exp(table.log_omega_first + static_cast<double>(p) * table.log_omega_step);
-    const auto r = solvers_[static_cast<std::size_t>(solver_index_[i])].solve(w);
-    table.rows[p].a33[i] = r.added_mass[heave][heave];
-    table.rows[p].b33[i] = r.radiation_damping[heave][heave];
+    const auto r = solvers_[static_cast<std::size_t>(solver_index_[i])].heave_radiation(w);
+    table.rows[p].a33[i] = r.added_mass;
+    table.rows[p].b33[i] = r.radiation_damping;
   });
   return table;
 }

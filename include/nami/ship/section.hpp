@@ -71,6 +71,10 @@ struct SectionOptions {
   int quadrature_points = 4;
   /// Extended boundary condition (Green's identity = 0 at interior points on the inner waterline).
   bool remove_irregular_frequencies = true;
+  /// heave_radiation() at low frequency (K zeta_max <= 1, zeta_max the largest |z_p + z_q + i |y_p - y_q|| between
+  /// the section's points) sums its influence matrices as a power series in K, frequency-independent coefficients
+  /// computed once per section (docs/theory/ship.md); false: the Green function at every point pair (the reference).
+  bool low_frequency_series = true;
   /// Height of the roll axis above the still water line [m] (0: in the waterline).
   double reference_z = 0.0;
   [[nodiscard]] bool IsValid(std::string* why) const;
@@ -87,6 +91,11 @@ struct SectionResult {
   std::array<ComplexVector3, 2> excitation{}, haskind_excitation{}, froude_krylov{}, diffraction{};
 };
 
+/// Heave added mass A_33 [kg/m] and radiation damping B_33 [kg/s/m] per unit length.
+struct HeaveCoefficients {
+  double added_mass = 0.0, radiation_damping = 0.0;
+};
+
 class SectionSolver {
  public:
   /// InvalidArgument for bad offsets or options, a finite depth (not supported yet), or NaN in the environment.
@@ -94,6 +103,10 @@ class SectionSolver {
   /// omega [rad/s] > 0 finite.
   [[nodiscard]] SectionResult solve(double omega) const;
   [[nodiscard]] std::vector<SectionResult> solve(std::span<const double> omega) const;
+  /// Heave radiation alone (what strip theory needs), omega [rad/s] > 0 finite: the symmetric problem on the
+  /// starboard half (half the unknowns, one right-hand side, half the rows); equal to solve(omega)'s heave-heave
+  /// added mass and damping to rounding (tests/cpp/ship/test_section.cpp).
+  [[nodiscard]] HeaveCoefficients heave_radiation(double omega) const;
   /// Added mass at infinite frequency (phi = 0 on z = 0) [kg/m, ...], same layout.
   [[nodiscard]] Matrix3 infinite_frequency_added_mass() const;
   [[nodiscard]] const SectionOffsets& offsets() const;

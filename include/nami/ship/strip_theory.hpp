@@ -30,6 +30,13 @@ namespace nami::ship {
 
 using Matrix2 = std::array<std::array<double, 2>, 2>;
 
+/// SectionOptions{} with quadrature_points = 2 (see StripTheoryOptions::section).
+inline SectionOptions strip_section_defaults() {
+  SectionOptions o;
+  o.quadrature_points = 2;
+  return o;
+}
+
 struct StripTheoryOptions {
   double speed = 0.0;  ///< forward speed U [m/s] >= 0
   /// Pitch radius of gyration about the centre of gravity [m]; <= 0: 0.25 L (L = x_last - x_first station).
@@ -49,7 +56,10 @@ struct StripTheoryOptions {
   double balance_tolerance = 0.005;
   /// Threads over the sections' solves [-]: <= 0 the hardware's count, 1 serial.
   int threads = 0;
-  SectionOptions section{};
+  /// The sections' options; strip theory's default takes 2 Gauss points per panel for the wave term (the section
+  /// solver's own default is 4): a33 and b33 of the Wigley hull's sections change by less than 1e-6 of their largest
+  /// value, against a panel discretisation error of ~3e-5 at 32 panels (tests/cpp/ship/test_strip_theory.cpp).
+  SectionOptions section = strip_section_defaults();
   [[nodiscard]] bool IsValid(std::string* why) const;
 };
 

@@ -1,28 +1,31 @@
 #include "ship/detail/green_function_2d.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "nami/core/constants.hpp"
 #include "nami/core/error.hpp"
 #include "nami/ship/exponential_integral.hpp"
-#include "nami/core/constants.hpp"
 
 namespace nami::ship::detail {
 
-namespace {
+namespace green_function_2d {
 constexpr double euler_gamma = 0.577215664901532860606512090082402431;
 
 // H(w) = e^w E1(w) + ln w, H'(w) = e^w E1(w) and e^w from one evaluation. Where E1 itself is summed by its
 // series (A&S 5.1.11; the region |w| <= 4 or |w| + Re w <= 12 of exponential_integral.cpp) the series is summed
 // here once, in the form that also avoids the cancellation of the two large terms of H near w = 0:
 // H = e^w (-gamma - S(w)) + (1 - e^w) ln w with S = sum_{n>=1} (-w)^n / (n n!); elsewhere the continued fraction.
-void h_function(Complex w, Complex& h, Complex& dh, Complex& e) {
-  e = std::exp(w);
+HFunction h_direct(Complex w) {
+  HFunction out;
+  out.e = std::exp(w);
   const double r2 = std::norm(w);
   if (!(r2 <= 16.0 || std::sqrt(r2) + w.real() <= 12.0)) {
-    dh = scaled_exponential_integral_e1(w);
-    h = dh + std::log(w);
-    return;
+    out.dh = scaled_exponential_integral_e1(w);
+    out.h = out.dh + std::log(w);
+    return out;
   }
   Complex term = 1.0, sum = 0.0;
   for (int n = 1; n < 500; ++n) {
@@ -32,8 +35,82 @@ void h_function(Complex w, Complex& h, Complex& dh, Complex& e) {
     if (std::norm(add) <= 1e-34 * std::norm(sum) + 1e-300) break;  // |add| <= 1e-17 |sum|, no square roots
   }
   const Complex log_w = std::log(w);
-  h = e * (-euler_gamma - sum) + (1.0 - e) * log_w;
-  dh = e * (-euler_gamma - log_w - sum);
+  out.h = out.e * (-euler_gamma - sum) + (1.0 - out.e) * log_w;
+  out.dh = out.e * (-euler_gamma - log_w - sum);
+  return out;
+}
+
+// The Taylor table (docs/theory/ship.md, "The wave term by Taylor cells"): f(w) = e^w E1(w) solves f' = f - 1/w,
+// so from f(w0) every Taylor coefficient c_n = f^(n)(w0) / n! follows by c_n = (c_{n-1} + (-1/w0)^n) / n, and
+//   f(w0 + d) = sum_n c_n d^n,   H(w0 + d) = H(w0) + d sum_n c_n d^n / (n + 1),   e^{w0 + d} = e^{w0} sum_n d^n / n!.
+// Centres on the unit lattice w0 = -(a + 1/2) + i (b + 1/2) of the quadrant Re w <= 0, Im w >= 0 (where the Green
+// function's w lies), used where |w| >= 4: |d| <= 1/sqrt 2 and |w0| >= 3.5, so |d / w0| <= 0.2, and the series
+// (radius |w0|, the branch point w = 0) is summed until (|d| / |w0|)^n < 1e-17. A point on the cut (Im w = 0, the
+// value from above) is reached from its cell's centre above the cut: the Taylor series is the continuation from
+// the upper half plane, which is the convention of green_function_2d.hpp.
+constexpr int cells_per_side = 80;           // -80 < Re w <= 0, 0 <= Im w < 80
+constexpr double smallest_modulus2 = 16.0;   // |w| >= 4
+constexpr int most_terms = 64;
+
+struct TaylorCentre {
+  Complex w0, f, h, e, q;  // f(w0), H(w0), e^{w0}, q = -1/w0
+};
+
+class TaylorTable {
+ public:
+  TaylorTable() : centres_(static_cast<std::size_t>(cells_per_side * cells_per_side)) {
+    for (int n = 1; n <= most_terms + 1; ++n) inverse_[static_cast<std::size_t>(n)] = 1.0 / n;
+    for (int a = 0; a < cells_per_side; ++a)
+      for (int b = 0; b < cells_per_side; ++b) {
+        TaylorCentre& c = centres_[static_cast<std::size_t>(a * cells_per_side + b)];
+        c.w0 = Complex(-(a + 0.5), b + 0.5);
+        const HFunction exact = h_direct(c.w0);
+        c.f = exact.dh, c.h = exact.h, c.e = exact.e, c.q = -1.0 / c.w0;
+      }
+  }
+
+  // false outside the table (the caller evaluates directly).
+  bool evaluate(Complex w, HFunction& out) const {
+    const double x = -w.real(), y = w.imag();
+    if (!(x >= 0.0 && y >= 0.0 && x < cells_per_side && y < cells_per_side) || std::norm(w) < smallest_modulus2) return false;
+    const TaylorCentre& c = centres_[static_cast<std::size_t>(static_cast<int>(x) * cells_per_side + static_cast<int>(y))];
+    const Complex d = w - c.w0;
+    const double d2 = std::norm(d), ratio2 = d2 * std::norm(c.q);  // |d|^2, |d / w0|^2
+    Complex qn = 1.0, cn = c.f, dn = 1.0, f = c.f, h = c.f;
+    double bound = 1.0;
+    for (int n = 1; n < most_terms; ++n) {
+      qn *= c.q;
+      cn = (cn + qn) * inverse_[static_cast<std::size_t>(n)];
+      dn *= d;
+      const Complex t = cn * dn;
+      f += t;
+      h += t * inverse_[static_cast<std::size_t>(n + 1)];
+      bound *= ratio2;
+      if (bound < 1e-34) break;
+    }
+    // e^d: terms |d|^n / n! < 1e-17 (|e^d| >= e^{-0.71})
+    Complex ed = 1.0, term = 1.0;
+    double size2 = 1.0;
+    for (int n = 1; n < most_terms; ++n) {
+      term *= d * inverse_[static_cast<std::size_t>(n)];
+      ed += term;
+      size2 *= d2 * inverse_[static_cast<std::size_t>(n)] * inverse_[static_cast<std::size_t>(n)];
+      if (size2 < 1e-34) break;
+    }
+    out.dh = f;
+    out.h = c.h + d * h;
+    out.e = c.e * ed;
+    return true;
+  }
+
+ private:
+  std::vector<TaylorCentre> centres_;
+  std::array<double, most_terms + 2> inverse_{};
+};
+
+const TaylorTable& taylor_table() {
+  static const TaylorTable table;  // built once (thread-safe initialisation), ~6,400 direct evaluations
+  return table;
 }
 
 Complex wave_argument(double K, double y_p, double z_p, double y_q, double z_q) {
@@ -42,23 +119,46 @@ Complex wave_argument(double K, double y_p, double z_p, double y_q, double z_q) 
   if (w == Complex(0.0, 0.0)) throw InvalidArgument("green_function: p and q meet on the free surface (w = 0)");
   return w;
 }
-}  // namespace
 
-GreenRemainder green_remainder(double K, double y_p, double z_p, double y_q, double z_q) {
-  const Complex w = wave_argument(K, y_p, z_p, y_q, z_q);
+GreenRemainder remainder_from(const HFunction& hf, double K, double two_log_K, double y_p, double y_q) {
   const double sgn = y_p > y_q ? 1.0 : (y_p < y_q ? -1.0 : 0.0);
-  Complex h, dh, e;
-  h_function(w, h, dh, e);
   GreenRemainder out;
-  out.value = -2.0 * h.real() + 2.0 * std::log(K) - 2.0 * pi * Complex(0.0, 1.0) * e;
-  const Complex dY = -2.0 * K * dh.real() - 2.0 * pi * Complex(0.0, 1.0) * K * e;  // d/dY, Y = z_p + z_q
-  const Complex dX = sgn * (2.0 * K * dh.imag() + 2.0 * pi * K * e);               // d/dX, X = y_p - y_q
+  out.value = -2.0 * hf.h.real() + two_log_K - 2.0 * pi * Complex(0.0, 1.0) * hf.e;
+  const Complex dY = -2.0 * K * hf.dh.real() - 2.0 * pi * Complex(0.0, 1.0) * K * hf.e;  // d/dY, Y = z_p + z_q
+  const Complex dX = sgn * (2.0 * K * hf.dh.imag() + 2.0 * pi * K * hf.e);               // d/dX, X = y_p - y_q
   out.dy_q = -dX;
   out.dz_q = dY;
   return out;
 }
+}  // namespace green_function_2d
+
+HFunction h_function(Complex w) {
+  using namespace green_function_2d;
+  HFunction out;
+  if (taylor_table().evaluate(w, out)) return out;
+  return h_direct(w);
+}
+
+HFunction h_function_direct(Complex w) { return green_function_2d::h_direct(w); }
+
+GreenRemainder green_remainder(double K, double y_p, double z_p, double y_q, double z_q) {
+  return green_remainder(WaveNumber(K), y_p, z_p, y_q, z_q);
+}
+
+GreenRemainder green_remainder(const WaveNumber& K, double y_p, double z_p, double y_q, double z_q) {
+  using namespace green_function_2d;
+  const Complex w = wave_argument(K.value, y_p, z_p, y_q, z_q);
+  return remainder_from(h_function(w), K.value, K.two_log, y_p, y_q);
+}
+
+GreenRemainder green_remainder_direct(double K, double y_p, double z_p, double y_q, double z_q) {
+  using namespace green_function_2d;
+  const Complex w = wave_argument(K, y_p, z_p, y_q, z_q);
+  return remainder_from(h_direct(w), K, 2.0 * std::log(K), y_p, y_q);
+}
 
 Complex green_function(double K, double y_p, double z_p, double y_q, double z_q) {
+  using namespace green_function_2d;
   const Complex w = wave_argument(K, y_p, z_p, y_q, z_q);
   const double r = std::hypot(y_p - y_q, z_p - z_q);
   const double r_image = std::hypot(y_p - y_q, z_p + z_q);

@@ -14,11 +14,28 @@
 // Gauss-Legendre. d/dw [e^w E1(w) + ln w] = e^w E1(w).
 #pragma once
 
+#include <cmath>
 #include <complex>
 
 namespace nami::ship::detail {
 
 using Complex = std::complex<double>;
+
+/// H(w) = e^w E1(w) + ln w, its derivative H'(w) = e^w E1(w), and e^w, for Re w <= 0, Im w >= 0, w != 0.
+struct HFunction {
+  Complex h, dh, e;
+};
+/// By Taylor cells on the unit lattice where |w| >= 4 and -80 < Re w, Im w < 80 (relative error ~1e-15, tested
+/// against h_function_direct), by h_function_direct elsewhere.
+HFunction h_function(Complex w);
+/// By the series (A&S 5.1.11) or the continued fraction (5.1.22) of E1 (the reference).
+HFunction h_function_direct(Complex w);
+
+/// K [rad/m] > 0 finite with 2 ln K, computed once per frequency.
+struct WaveNumber {
+  explicit WaveNumber(double k) : value(k), two_log(2.0 * std::log(k)) {}
+  double value, two_log;
+};
 
 struct GreenRemainder {
   Complex value;  ///< W
@@ -29,6 +46,9 @@ struct GreenRemainder {
 /// W(p, q) and its gradient with respect to the source point q, for K [rad/m] > 0 finite; z_p + z_q < 0 or
 /// y_p != y_q (w != 0).
 GreenRemainder green_remainder(double K, double y_p, double z_p, double y_q, double z_q);
+GreenRemainder green_remainder(const WaveNumber& K, double y_p, double z_p, double y_q, double z_q);
+/// The same from h_function_direct (the reference of the Taylor cells).
+GreenRemainder green_remainder_direct(double K, double y_p, double z_p, double y_q, double z_q);
 
 /// The whole G(p, q) (for checks and field points): ln r - ln r' - 2 Re[e^w E1(w)] - 2 pi i e^w.
 Complex green_function(double K, double y_p, double z_p, double y_q, double z_q);
