@@ -186,7 +186,7 @@ struct SectionSolver::Impl {
   // The heave system's wave part as a series in K for K zeta_max <= low_frequency_limit (see heave_series()), built on
   // the first low-frequency heave_radiation() call.
   struct HeaveSeries {
-    double k_max = 0.0;                     // [rad/m]
+    double k_max = 0.0, zeta_max = 0.0;     // [rad/m], [m]
     std::vector<Eigen::MatrixXcd> d, s;     // D and S coefficients of K^m
     std::vector<Eigen::MatrixXd> d_log, s_log;  // ... of K^m ln K (real)
   };
@@ -272,10 +272,11 @@ struct SectionSolver::Impl {
   // w = K zeta, zeta = (z_p + z_q) + i |y_p - y_q|, ln w = ln K + ln zeta and a(x) = e^x (-gamma - S(x)) = sum alpha_m x^m,
   //   H = a(w) + (1 - e^w) ln w,  H' = a(w) - e^w ln w,  e^w = sum K^m zeta^m / m!,
   // every entry of W, dW/dy_q and dW/dz_q is sum_m K^m (u_m + v_m ln K) with u_m complex and v_m real, frequency-free
-  // coefficients summed once per section. Truncated at m = low_frequency_terms - 1 for K zeta_max <= 1, the first
-  // neglected term is below 1 / 20! ~ 4e-19 of the entries.
-  static constexpr double low_frequency_limit = 1.0;  // K zeta_max
-  static constexpr int low_frequency_terms = 20;
+  // coefficients summed once per section. Truncated after m = low_frequency_terms for K zeta_max <= 4: the first
+  // neglected terms are below 4^39 / 39! ~ 2e-23 (times ln-factors of order 1); the sums lose at most e^4 ~ 55 ulp to
+  // cancellation (terms up to e^{|w|} against values of order 1).
+  static constexpr double low_frequency_limit = 4.0;  // K zeta_max
+  static constexpr int low_frequency_terms = 38;
 
   const HeaveSeries& heave_series() const {
     std::call_once(heave_series_once, [this] {
@@ -344,6 +345,7 @@ struct SectionSolver::Impl {
           }
       }
       out.k_max = low_frequency_limit / zeta_max;
+      out.zeta_max = zeta_max;
       heave_series_data = std::move(out);
     });
     return heave_series_data;
@@ -372,12 +374,14 @@ struct SectionSolver::Impl {
           S(r, j) = log_direct(i, j) + log_image(i, j) + log_direct(i, jm) + log_image(i, jm);
         }
       }
-      const double log_K = std::log(K);
-      double power = 1.0;
-      for (std::size_t k = 0; k < hs.d.size(); ++k) {
+      // The terms of order m are bounded by (K zeta_max)^m / m! (times 1 + |ln K| and 2 pi): summed while that exceeds 1e-18.
+      const double log_K = std::log(K), ratio = K * hs.zeta_max;
+      double power = 1.0, bound = 1.0;
+      for (std::size_t k = 0; k < hs.d.size() && bound * (1.0 + std::abs(log_K)) > 1e-18; ++k) {
         D += power * (hs.d[k] + log_K * hs.d_log[k].cast<Complex>());
         S += power * (hs.s[k] + log_K * hs.s_log[k].cast<Complex>());
         power *= K;
+        bound *= ratio / static_cast<double>(k + 1);
       }
     } else {
       for (Eigen::Index r = 0; r < rows_half; ++r) {

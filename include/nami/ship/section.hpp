@@ -71,7 +71,7 @@ struct SectionOptions {
   int quadrature_points = 4;
   /// Extended boundary condition (Green's identity = 0 at interior points on the inner waterline).
   bool remove_irregular_frequencies = true;
-  /// heave_radiation() at low frequency (K zeta_max <= 1, zeta_max the largest |z_p + z_q + i |y_p - y_q|| between
+  /// heave_radiation() at low frequency (K zeta_max <= 4, zeta_max the largest |z_p + z_q + i |y_p - y_q|| between
   /// the section's points) sums its influence matrices as a power series in K, frequency-independent coefficients
   /// computed once per section (docs/theory/ship.md); false: the Green function at every point pair (the reference).
   bool low_frequency_series = true;

@@ -44,36 +44,40 @@ HFunction h_direct(Complex w) {
 // so from f(w0) every Taylor coefficient c_n = f^(n)(w0) / n! follows by c_n = (c_{n-1} + (-1/w0)^n) / n, and
 //   f(w0 + d) = sum_n c_n d^n,   H(w0 + d) = H(w0) + d sum_n c_n d^n / (n + 1),   e^{w0 + d} = e^{w0} sum_n d^n / n!.
 // Centres on the unit lattice w0 = -(a + 1/2) + i (b + 1/2) of the quadrant Re w <= 0, Im w >= 0 (where the Green
-// function's w lies), used where |w| >= 4: |d| <= 1/sqrt 2 and |w0| >= 3.5, so |d / w0| <= 0.2, and the series
-// (radius |w0|, the branch point w = 0) is summed until (|d| / |w0|)^n < 1e-17. A point on the cut (Im w = 0, the
+// function's w lies), used where |w| >= 4 (and on cells of 1/4 where 1 <= |w| < 4): |d| <= 1/sqrt 2 and
+// |w0| >= 3.5, so |d / w0| <= 0.2, and the series (radius |w0|, the branch point w = 0) is summed until
+// (|d| / |w0|)^n < 1e-17. A point on the cut (Im w = 0, the
 // value from above) is reached from its cell's centre above the cut: the Taylor series is the continuation from
 // the upper half plane, which is the convention of green_function_2d.hpp.
-constexpr int cells_per_side = 80;           // -80 < Re w <= 0, 0 <= Im w < 80
-constexpr double smallest_modulus2 = 16.0;   // |w| >= 4
 constexpr int most_terms = 64;
 
 struct TaylorCentre {
   Complex w0, f, h, e, q;  // f(w0), H(w0), e^{w0}, q = -1/w0
 };
 
+// One lattice: cells of side `cell` [-] covering -side * cell < Re w <= 0, 0 <= Im w < side * cell, used where
+// |w| >= smallest_modulus (|d| <= cell / sqrt 2 and |w0| >= 0.88 smallest_modulus: |d / w0| <= 0.2 for cell =
+// smallest_modulus / 4).
 class TaylorTable {
  public:
-  TaylorTable() : centres_(static_cast<std::size_t>(cells_per_side * cells_per_side)) {
+  TaylorTable(double cell, int side, double smallest_modulus)
+      : inverse_cell_(1.0 / cell), side_(side), smallest2_(smallest_modulus * smallest_modulus),
+        centres_(static_cast<std::size_t>(side * side)) {
     for (int n = 1; n <= most_terms + 1; ++n) inverse_[static_cast<std::size_t>(n)] = 1.0 / n;
-    for (int a = 0; a < cells_per_side; ++a)
-      for (int b = 0; b < cells_per_side; ++b) {
-        TaylorCentre& c = centres_[static_cast<std::size_t>(a * cells_per_side + b)];
-        c.w0 = Complex(-(a + 0.5), b + 0.5);
+    for (int a = 0; a < side; ++a)
+      for (int b = 0; b < side; ++b) {
+        TaylorCentre& c = centres_[static_cast<std::size_t>(a * side + b)];
+        c.w0 = Complex(-(a + 0.5) * cell, (b + 0.5) * cell);
         const HFunction exact = h_direct(c.w0);
         c.f = exact.dh, c.h = exact.h, c.e = exact.e, c.q = -1.0 / c.w0;
       }
   }
 
-  // false outside the table (the caller evaluates directly).
+  // false outside the table (the caller evaluates otherwise).
   bool evaluate(Complex w, HFunction& out) const {
-    const double x = -w.real(), y = w.imag();
-    if (!(x >= 0.0 && y >= 0.0 && x < cells_per_side && y < cells_per_side) || std::norm(w) < smallest_modulus2) return false;
-    const TaylorCentre& c = centres_[static_cast<std::size_t>(static_cast<int>(x) * cells_per_side + static_cast<int>(y))];
+    const double x = -w.real() * inverse_cell_, y = w.imag() * inverse_cell_;
+    if (!(x >= 0.0 && y >= 0.0 && x < side_ && y < side_) || std::norm(w) < smallest2_) return false;
+    const TaylorCentre& c = centres_[static_cast<std::size_t>(static_cast<int>(x) * side_ + static_cast<int>(y))];
     const Complex d = w - c.w0;
     const double d2 = std::norm(d), ratio2 = d2 * std::norm(c.q);  // |d|^2, |d / w0|^2
     Complex qn = 1.0, cn = c.f, dn = 1.0, f = c.f, h = c.f;
@@ -104,12 +108,21 @@ class TaylorTable {
   }
 
  private:
+  double inverse_cell_;
+  int side_;
+  double smallest2_;
   std::vector<TaylorCentre> centres_;
   std::array<double, most_terms + 2> inverse_{};
 };
 
-const TaylorTable& taylor_table() {
-  static const TaylorTable table;  // built once (thread-safe initialisation), ~6,400 direct evaluations
+// |w| >= 4 on the unit lattice to |Re w|, Im w < 80; 1 <= |w| < 4 on cells of 1/4. Built once (thread-safe
+// initialisation of statics), 6,656 direct evaluations.
+const TaylorTable& outer_table() {
+  static const TaylorTable table(1.0, 80, 4.0);
+  return table;
+}
+const TaylorTable& inner_table() {
+  static const TaylorTable table(0.25, 16, 1.0);
   return table;
 }
 
@@ -135,7 +148,7 @@ GreenRemainder remainder_from(const HFunction& hf, double K, double two_log_K, d
 HFunction h_function(Complex w) {
   using namespace green_function_2d;
   HFunction out;
-  if (taylor_table().evaluate(w, out)) return out;
+  if (outer_table().evaluate(w, out) || inner_table().evaluate(w, out)) return out;
   return h_direct(w);
 }
 
