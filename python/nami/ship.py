@@ -121,8 +121,16 @@ def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, 
     return omega, headings_deg, heading, speed
 
 
+def _threads(threads):
+    from .errors import InvalidArgument
+
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+        raise InvalidArgument(f"threads [-] must be an integer >= 0 (0: the hardware's count), got {threads!r}")
+    return threads
+
+
 def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(0, 181, 15)), speed=None, froude=None,
-            stations=21, points=20, gyradius=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32):
+            stations=21, points=20, gyradius=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32, threads=0):
     """Heave and pitch RAOs of a hull at forward speed by the strip theory of Salvesen, Tuck & Faltinsen (1970), deep
     water, as an xarray.Dataset over (omega, heading).
 
@@ -131,7 +139,8 @@ def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(
     encounter). headings_deg: relative headings [deg] in [0, 180], 0 = head seas, 180 = following seas. speed: U [m/s]
     >= 0, or froude: Fn = U / sqrt(g L) [-] (L between the end stations); default 0. gyradius: pitch radius of gyration
     about the centre of gravity [m] (default 0.25 L). vcg: height of the centre of gravity above the still water line
-    [m]. g [m/s^2], rho [kg/m^3]. min_panels: panels on each half section at least [-].
+    [m]. g [m/s^2], rho [kg/m^3]. min_panels: panels on each half section at least [-]. threads: threads over the
+    sections' solves [-] (0: the hardware's count, 1: serial; the results do not depend on it).
 
     The ship's mass is its displacement with the centre of gravity at x_G = LCB; the motions are about it: heave [m/m]
     up, pitch [rad/m] per metre of wave amplitude, BOW DOWN positive (divide by k = omega^2 / g for the RAO per unit
@@ -151,10 +160,11 @@ def motions(offsets_table=None, *, wigley=None, omega, headings_deg=tuple(range(
     if gyradius is not None and not gyr > 0.0:
         raise InvalidArgument(f"gyradius [m] must be > 0, got {gyradius}")
     if offsets_table is not None:
-        r = _compiled.offsets_table_motions(str(offsets_table), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels))
+        r = _compiled.offsets_table_motions(str(offsets_table), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels),
+                                            _threads(threads))
     else:
         r = _compiled.wigley_motions(float(wigley[0]), float(wigley[1]), float(wigley[2]), int(stations), int(points), omega, heading,
-                                     speed, gyr, float(vcg), g, rho, int(min_panels))
+                                     speed, gyr, float(vcg), g, rho, int(min_panels), _threads(threads))
     dims = ("omega", "heading")
     units = {"heave": "m/m", "pitch": "rad/m", "heave_force": "N/m", "pitch_moment": "N m/m", "omega_e": "rad/s", "A33": "kg",
              "A35": "kg m", "A53": "kg m", "A55": "kg m^2", "B33": "kg/s", "B35": "kg m/s", "B53": "kg m/s", "B55": "kg m^2/s"}

@@ -74,12 +74,13 @@ nb::dict hydrostatics_dict(const Hull& hull, double rho) {
   return d;
 }
 nb::dict strip_motions(const Hull& hull, nb::handle omega, nb::handle heading, double speed, double gyradius, double vcg, double g,
-                       double rho, int min_panels) {
+                       double rho, int min_panels, int threads) {
   StripTheoryOptions options;
   options.speed = speed;
   options.pitch_gyradius = gyradius;
   options.vcg = vcg;
   options.section.min_panels = min_panels;
+  options.threads = threads;
   const StripTheory strip(hull, Environment{g, rho, infinite_depth}, options);
   const auto w = to_vector(omega), b = to_vector(heading);
   const auto rows = strip.responses(w, b);
@@ -216,18 +217,19 @@ void bind_ship(nb::module_& m) {
   m.def(
       "wigley_motions",
       [](double length, double beam, double draft, int stations, int points, nb::handle omega, nb::handle heading, double speed,
-         double gyradius, double vcg, double g, double rho, int min_panels) {
-        return strip_motions(wigley_hull(length, beam, draft, stations, points), omega, heading, speed, gyradius, vcg, g, rho, min_panels);
+         double gyradius, double vcg, double g, double rho, int min_panels, int threads) {
+        return strip_motions(wigley_hull(length, beam, draft, stations, points), omega, heading, speed, gyradius, vcg, g, rho, min_panels,
+                             threads);
       },
       "length"_a, "beam"_a, "draft"_a, "stations"_a, "points"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a,
-      "min_panels"_a, "STF strip theory for the Wigley hull: dict of arrays [omega][heading] (see nami.ship.motions).");
+      "min_panels"_a, "threads"_a = 0, "STF strip theory for the Wigley hull: dict of arrays [omega][heading] (see nami.ship.motions).");
   m.def(
       "offsets_table_motions",
       [](const std::string& path, nb::handle omega, nb::handle heading, double speed, double gyradius, double vcg, double g, double rho,
-         int min_panels) {
-        return strip_motions(io::read_hull_offsets(path), omega, heading, speed, gyradius, vcg, g, rho, min_panels);
+         int min_panels, int threads) {
+        return strip_motions(io::read_hull_offsets(path), omega, heading, speed, gyradius, vcg, g, rho, min_panels, threads);
       },
-      "path"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a,
+      "path"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "threads"_a = 0,
       "STF strip theory for the hull in an offsets table: dict of arrays [omega][heading] (see nami.ship.motions).");
   m.def(
       "wigley_loads",

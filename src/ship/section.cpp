@@ -187,8 +187,10 @@ struct SectionSolver::Impl {
   // the first low-frequency heave_radiation() call.
   struct HeaveSeries {
     double k_max = 0.0, zeta_max = 0.0;     // [rad/m], [m]
-    std::vector<Eigen::MatrixXcd> d, s;     // D and S coefficients of K^m
-    std::vector<Eigen::MatrixXd> d_log, s_log;  // ... of K^m ln K (real)
+    int terms = 0;                           // m = 0 .. terms - 1
+    // Per entry (r, j), column-major, the coefficients of K^m contiguous in m: D and S of K^m (complex), of K^m ln K (real).
+    std::vector<Complex> d, s;
+    std::vector<double> d_log, s_log;
   };
   mutable std::once_flag heave_series_once;
   mutable HeaveSeries heave_series_data;
@@ -298,17 +300,24 @@ struct SectionSolver::Impl {
           for (int j = 0; j <= k; ++j) alpha[static_cast<std::size_t>(k)] += inv_factorial[static_cast<std::size_t>(j)] * series[static_cast<std::size_t>(k - j)];
       }
       HeaveSeries out;
-      out.d.assign(M + 1, Eigen::MatrixXcd::Zero(rows_half, half));
-      out.s.assign(M + 1, Eigen::MatrixXcd::Zero(rows_half, half));
-      out.d_log.assign(M + 1, Eigen::MatrixXd::Zero(rows_half, half));
-      out.s_log.assign(M + 1, Eigen::MatrixXd::Zero(rows_half, half));
+      const std::size_t T = M + 1, entries = static_cast<std::size_t>(rows_half * half);
+      out.terms = static_cast<int>(T);
+      out.d.assign(entries * T, 0.0);
+      out.s.assign(entries * T, 0.0);
+      out.d_log.assign(entries * T, 0.0);
+      out.s_log.assign(entries * T, 0.0);
       const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
       double zeta_max = 0.0;
-      std::array<Complex, M + 1> e{}, p{}, q{};  // e_m = zeta^m / m!; H' = sum K^m (p_m + q_m ln K)
-      for (Eigen::Index r = 0; r < rows_half; ++r) {
-        const Eigen::Index i = r < half ? r : n + (r - half);
-        const auto [py, pz] = row_point(i);
-        for (Eigen::Index j = 0; j < half; ++j)
+      std::array<Complex, M + 1> e{}, p{};  // e_m = zeta^m / m!; H' = sum K^m (p_m - e_m ln K)
+      for (Eigen::Index j = 0; j < half; ++j)
+        for (Eigen::Index r = 0; r < rows_half; ++r) {
+          const Eigen::Index i = r < half ? r : n + (r - half);
+          const auto [py, pz] = row_point(i);
+          const std::size_t at = static_cast<std::size_t>(j * rows_half + r) * T;
+          Complex* sd = &out.d[at];
+          Complex* ss = &out.s[at];
+          double* sdl = &out.d_log[at];
+          double* ssl = &out.s_log[at];
           for (const Eigen::Index column : {j, n - 1 - j}) {
             const detail::SectionPanel& panel = panels[static_cast<std::size_t>(column)];
             for (std::size_t g = 0; g < gauss.x.size(); ++g) {
@@ -323,27 +332,26 @@ struct SectionSolver::Impl {
               for (int k = 0; k <= M; ++k) {
                 e[k] = power * static_cast<double>(inv_factorial[static_cast<std::size_t>(k)]);
                 p[k] = static_cast<double>(alpha[static_cast<std::size_t>(k)]) * power - e[k] * log_zeta;
-                q[k] = -e[k];
                 power *= zeta;
               }
-              for (int k = 0; k <= M; ++k) {
-                // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
-                const Complex hp = k == 0 ? Complex(static_cast<double>(alpha[0]), 0.0) : p[k];
-                const double hq = k == 0 ? 0.0 : q[k].real();
-                out.s[k](r, j) += weight * (-2.0 * hp.real() - 2.0 * pi * I * e[k]);
-                out.s_log[k](r, j) += weight * (-2.0 * hq + (k == 0 ? 2.0 : 0.0));
-                if (k + 1 <= M) {
-                  // dz_q = dY = -2 K Re H' - 2 pi i K e^w;  dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w): K^{k+1} terms.
-                  const Complex dz = -2.0 * p[k].real() - 2.0 * pi * I * e[k];
-                  const Complex dy = -sgn * (2.0 * p[k].imag() + 2.0 * pi * e[k]);
-                  const double dz_log = -2.0 * q[k].real(), dy_log = -sgn * 2.0 * q[k].imag();
-                  out.d[k + 1](r, j) += weight * (dy * panel.ny + dz * panel.nz);
-                  out.d_log[k + 1](r, j) += weight * (dy_log * panel.ny + dz_log * panel.nz);
-                }
+              // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
+              ss[0] += weight * Complex(-2.0 * static_cast<double>(alpha[0]), -2.0 * pi);
+              ssl[0] += weight * 2.0;
+              for (int k = 1; k <= M; ++k) {
+                ss[k] += weight * (-2.0 * p[k].real() - 2.0 * pi * I * e[k]);
+                ssl[k] += weight * 2.0 * e[k].real();
+              }
+              // dz_q = dY = -2 K Re H' - 2 pi i K e^w;  dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w): the K^{k+1} terms.
+              for (int k = 0; k < M; ++k) {
+                const Complex dz = -2.0 * p[k].real() - 2.0 * pi * I * e[k];
+                const Complex dy = -sgn * (2.0 * p[k].imag() + 2.0 * pi * e[k]);
+                const double dz_log = 2.0 * e[k].real(), dy_log = sgn * 2.0 * e[k].imag();
+                sd[k + 1] += weight * (dy * panel.ny + dz * panel.nz);
+                sdl[k + 1] += weight * (dy_log * panel.ny + dz_log * panel.nz);
               }
             }
           }
-      }
+        }
       out.k_max = low_frequency_limit / zeta_max;
       out.zeta_max = zeta_max;
       heave_series_data = std::move(out);
@@ -376,13 +384,24 @@ struct SectionSolver::Impl {
       }
       // The terms of order m are bounded by (K zeta_max)^m / m! (times 1 + |ln K| and 2 pi): summed while that exceeds 1e-18.
       const double log_K = std::log(K), ratio = K * hs.zeta_max;
-      double power = 1.0, bound = 1.0;
-      for (std::size_t k = 0; k < hs.d.size() && bound * (1.0 + std::abs(log_K)) > 1e-18; ++k) {
-        D += power * (hs.d[k] + log_K * hs.d_log[k].cast<Complex>());
-        S += power * (hs.s[k] + log_K * hs.s_log[k].cast<Complex>());
-        power *= K;
-        bound *= ratio / static_cast<double>(k + 1);
+      std::vector<double> power;
+      for (double pw = 1.0, bound = 1.0; static_cast<int>(power.size()) < hs.terms && bound * (1.0 + std::abs(log_K)) > 1e-18;
+           bound *= ratio / static_cast<double>(power.size())) {
+        power.push_back(pw);
+        pw *= K;
       }
+      const std::size_t T = static_cast<std::size_t>(hs.terms);
+      for (Eigen::Index j = 0; j < half; ++j)
+        for (Eigen::Index r = 0; r < rows_half; ++r) {
+          const std::size_t at = static_cast<std::size_t>(j * rows_half + r) * T;
+          Complex dsum = 0.0, ssum = 0.0;
+          for (std::size_t k = 0; k < power.size(); ++k) {
+            dsum += power[k] * (hs.d[at + k] + log_K * hs.d_log[at + k]);
+            ssum += power[k] * (hs.s[at + k] + log_K * hs.s_log[at + k]);
+          }
+          D(r, j) += dsum;
+          S(r, j) += ssum;
+        }
     } else {
       for (Eigen::Index r = 0; r < rows_half; ++r) {
         const Eigen::Index i = r < half ? r : n + (r - half);

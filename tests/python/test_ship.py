@@ -151,6 +151,16 @@ def test_motions_dataset_units_and_long_waves():
         ship.motions(wigley=(3.0, 0.3, 0.1875), omega=[1.0], headings_deg=[200])
     with pytest.raises(ValueError):
         ship.motions(wigley=(3.0, 0.3, 0.1875), omega=[1.0], speed=-1.0)
+    # threads: the same numbers on one thread and on two (the stations are independent); bad counts rejected.
+    one = ship.motions(wigley=(3.0, 0.3, 0.1875), omega=[0.5, 8.0], headings_deg=[0, 90, 180], froude=0.2, stations=11, points=8,
+                       min_panels=24, g=9.81, rho=1000.0, threads=1)
+    two = ship.motions(wigley=(3.0, 0.3, 0.1875), omega=[0.5, 8.0], headings_deg=[0, 90, 180], froude=0.2, stations=11, points=8,
+                       min_panels=24, g=9.81, rho=1000.0, threads=2)
+    np.testing.assert_array_equal(one.heave.values, two.heave.values)
+    np.testing.assert_array_equal(one.pitch.values, ds.pitch.values)
+    for bad in (-1, 1.5, True, None):
+        with pytest.raises(nami.InvalidArgument, match="threads"):
+            ship.motions(wigley=(3.0, 0.3, 0.1875), omega=[1.0], threads=bad)
 
 
 @needs_cli

@@ -57,8 +57,9 @@ struct StripTheoryOptions {
   /// Threads over the sections' solves [-]: <= 0 the hardware's count, 1 serial.
   int threads = 0;
   /// The sections' options; strip theory's default takes 2 Gauss points per panel for the wave term (the section
-  /// solver's own default is 4): a33 and b33 of the Wigley hull's sections change by less than 1e-6 of their largest
-  /// value, against a panel discretisation error of ~3e-5 at 32 panels (tests/cpp/ship/test_strip_theory.cpp).
+  /// solver's own default is 4): a33 and b33 of the Wigley hull's sections change by less than 1e-5 of their largest
+  /// value (2.8e-6 measured), against a panel discretisation error of 3e-5 to 2e-4 at 32 panels
+  /// (tests/cpp/ship/test_strip_theory.cpp, docs/verification.md).
   SectionOptions section = strip_section_defaults();
   [[nodiscard]] bool IsValid(std::string* why) const;
 };

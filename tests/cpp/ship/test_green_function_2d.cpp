@@ -2,7 +2,9 @@
 // Fourier integral evaluated independently (rotated-ray quadrature), the free-surface condition, symmetry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -89,6 +91,56 @@ TEST(GreenFunction2D, SatisfiesTheFreeSurfaceConditionAndIsSymmetric) {
     // G(p, q) = G(q, p)
     const Complex a = detail::green_function(K, y, -0.2, 0.1, zq), b = detail::green_function(K, 0.1, zq, y, -0.2);
     EXPECT_LT(std::abs(a - b), 1e-13 * std::abs(a));
+  }
+}
+
+TEST(GreenFunction2D, TaylorCellsEqualTheDirectEvaluation) {
+  // h_function (Taylor cells where |w| >= 1) against h_function_direct (E1's series or continued fraction) on a
+  // lattice of 350 x 375 points of the quadrant -80 < Re w <= 0, 0 <= Im w < 80 not aligned with the cells, the
+  // cut Im w = 0 (the value from above), the cells' edges and the switch between the two lattices at |w| = 4
+  // included. The direct evaluation is itself accurate to ~1e-11 relative where E1's series sums terms up to
+  // e^{|w|} to a result of size e^{-Re w} (|w| + Re w <= 12: exponential_integral.hpp), ~1e-15 elsewhere; the cells'
+  // centres come from it. Bounds: 1e-10 relative (H' and e^w), 1e-12 relative to max(1, |H|) for H. Measured here
+  // (printed): 1.7e-11 (at w = -36 + 31.5 i, |w| + Re w = 11.8: the series's cancellation), 2.4e-13, 9e-16.
+  double worst_dh = 0.0, worst_h = 0.0, worst_e = 0.0;
+  Complex worst_at = 0.0;
+  int count = 0;
+  auto check = [&](Complex w) {
+    if (std::norm(w) < 1.0) return;
+    const auto fast = detail::h_function(w), exact = detail::h_function_direct(w);
+    const double dh = std::abs(fast.dh - exact.dh) / std::abs(exact.dh);
+    if (dh > worst_dh) worst_at = w;
+    worst_dh = std::max(worst_dh, dh);
+    worst_h = std::max(worst_h, std::abs(fast.h - exact.h) / std::max(1.0, std::abs(exact.h)));
+    worst_e = std::max(worst_e, std::abs(fast.e - exact.e) / std::abs(exact.e));
+    ++count;
+  };
+#ifdef NAMI_SANITIZE_BUILD
+  const double step_x = 1.73, step_y = 1.69;
+#else
+  const double step_x = 0.231, step_y = 0.213;
+#endif
+  for (double x = 0.0; x < 80.0; x += step_x)
+    for (double y = 0.0; y < 80.0; y += step_y) check({-x, y});
+  for (double t = 0.0; t < 80.0; t += 0.04) {
+    check({-t, 0.0});                   // the cut
+    check({-t, 3.0}), check({-3.0, t});  // cell edges
+    check(std::polar(4.0, 0.5 * pi + t / 80.0 * 0.5 * pi));  // the lattices' switch
+    check(std::polar(4.0 - 1e-12, 0.5 * pi + t / 80.0 * 0.5 * pi));
+  }
+  EXPECT_GT(count, 1000);
+  EXPECT_LT(worst_dh, 1e-10);
+  EXPECT_LT(worst_h, 1e-12);
+  EXPECT_LT(worst_e, 1e-13);
+  std::printf("Taylor cells against the direct evaluation: H' %.2e (at w = %g + %g i), H %.2e, e^w %.2e (%d points)\n", worst_dh,
+              worst_at.real(), worst_at.imag(), worst_h, worst_e, count);
+  // and the remainder W with its gradient, as the section solver calls it
+  for (const double K : {0.7, 9.0, 60.0}) {
+    const auto fast = detail::green_remainder(detail::WaveNumber(K), 0.13, -0.02, -0.09, -0.4);
+    const auto exact = detail::green_remainder_direct(K, 0.13, -0.02, -0.09, -0.4);
+    EXPECT_LT(std::abs(fast.value - exact.value), 1e-13 * std::abs(exact.value)) << K;
+    EXPECT_LT(std::abs(fast.dy_q - exact.dy_q), 1e-13 * std::abs(exact.dy_q)) << K;
+    EXPECT_LT(std::abs(fast.dz_q - exact.dz_q), 1e-13 * std::abs(exact.dz_q)) << K;
   }
 }
 

@@ -193,6 +193,39 @@ TEST(Section, IrregularFrequencyIsRemoved) {
   EXPECT_GT(std::abs(a.added_mass[heave][heave] / b.added_mass[heave][heave] - 1.0), 0.02);
 }
 
+TEST(Section, HeaveRadiationIsTheWholeSolvesHeave) {
+  // heave_radiation() solves the symmetric heave problem on the starboard half (half the unknowns; the least-squares
+  // rows of the interior points halved with them): its A33 and B33 equal solve()'s to rounding, with and without the
+  // interior points (QR and LU), at low frequency by the series in K (K zeta_max <= 4; here zeta_max = sqrt(2^2 + 1^2)
+  // for the rectangle of half beam 1 m and draft 0.5 m, so K <= 1.79 rad/m) and above it by the Green function (the
+  // irregular frequency K b = 2.3953 of IrregularFrequencyIsRemoved among the points). The series against the Green
+  // function at every point pair (low_frequency_series = false) to 1e-12.
+  const auto off = rectangle_offsets(1.0, 0.5, 6, 4);
+  for (const bool interior : {true, false}) {
+    SectionOptions o;
+    o.min_panels = 24;
+    o.remove_irregular_frequencies = interior;
+    SectionOptions direct = o;
+    direct.low_frequency_series = false;
+    const SectionSolver solver(off, deep, o), reference(off, deep, direct);
+    for (const double K : {1e-4, 0.03, 0.4, 1.2, 1.78, 1.8, 0.5 * pi / std::tanh(0.25 * pi), 9.0, 60.0}) {
+      if (!interior && K > 2.0 && K < 2.5) continue;  // the irregular frequency itself, without its remedy
+      const double omega = std::sqrt(K * deep.g);
+      const auto whole = solver.solve(omega);
+      const auto h = solver.heave_radiation(omega), g = reference.heave_radiation(omega);
+      const double a = whole.added_mass[heave][heave], b = whole.radiation_damping[heave][heave];
+      const double scale = std::abs(a) + std::abs(b) / omega;  // B33 vanishes as K -> 0 relative to omega A33
+      EXPECT_LT(std::abs(h.added_mass - a), 1e-10 * scale) << "K " << K << " interior " << interior;
+      EXPECT_LT(std::abs(h.radiation_damping - b) / omega, 1e-10 * scale) << "K " << K << " interior " << interior;
+      EXPECT_LT(std::abs(g.added_mass - a), 1e-10 * scale) << "K " << K << " interior " << interior;
+      EXPECT_LT(std::abs(h.added_mass - g.added_mass), 1e-12 * scale) << "K " << K << " interior " << interior;
+      EXPECT_LT(std::abs(h.radiation_damping - g.radiation_damping) / omega, 1e-12 * scale) << "K " << K << " interior " << interior;
+    }
+  }
+  EXPECT_THROW((void)SectionSolver(off, deep).heave_radiation(0.0), nami::InvalidArgument);
+  EXPECT_THROW((void)SectionSolver(off, deep).heave_radiation(std::nan("")), nami::InvalidArgument);
+}
+
 TEST(Section, InvalidInput) {
   const auto off = semicircle_offsets(1.0, 8);
   EXPECT_THROW(SectionSolver(off, nami::Environment{9.81, 1025.0, 50.0}), nami::InvalidArgument);  // finite depth: not yet

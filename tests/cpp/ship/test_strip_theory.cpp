@@ -45,7 +45,7 @@ TEST(StripTheory, ZeroSpeedCoefficientsAreSumsOverTheSections) {
   const auto c = strip.coefficients(omega_e);
   // Every station solved again here by its own section solver.
   std::vector<double> a(hull.x.size(), 0.0), b(hull.x.size(), 0.0), xa(a), xb(a), x2a(a), x2b(a);
-  SectionOptions so;
+  SectionOptions so = strip_section_defaults();  // strip theory's own section options (2 Gauss points)
   so.min_panels = 24;
   for (std::size_t i = 1; i + 1 < hull.x.size(); ++i) {
     const auto r = SectionSolver(hull.sections[i], deep, so).solve(omega_e);
@@ -205,6 +205,32 @@ TEST(StripTheory, InterpolatedSectionsAtTheGridPointsAreTheSolvesAndBetweenThemW
     EXPECT_LT(std::abs(fast[r].heave - slow[r].heave), 2e-3 * std::abs(slow[r].heave) + 1e-4);
     EXPECT_LT(std::abs(fast[r].pitch - slow[r].pitch), 2e-3 * std::abs(slow[r].pitch) + 1e-4);
   }
+}
+
+TEST(StripTheory, TwoGaussPointsPerPanelAreEnough) {
+  // Strip theory's default of 2 Gauss points per panel for the wave term (the section solver's is 4): the Wigley
+  // hull's a33 and b33 (11 stations of 8 offsets, 24 panels) from Kb = 0.001 to 7 at midship change by less than
+  // 1e-5 of their largest values over the frequencies, far below the panel discretisation error (1e-4 to 1e-3 at
+  // 46 panels: docs/verification.md). Measured here (printed): 1.1e-7 (a33), 2.8e-6 (b33).
+  auto two = coarse(0.0), four = coarse(0.0);
+  EXPECT_EQ(two.section.quadrature_points, 2);
+  four.section.quadrature_points = 4;
+  const Hull hull = wigley();
+  const StripTheory a(hull, deep, two), b(hull, deep, four);
+  std::vector<StripTheory::Sectional> sa, sb;
+  for (const double omega : {0.3, 1.5, 4.0, 7.0, 12.0, 22.0}) sa.push_back(a.sectional(omega)), sb.push_back(b.sectional(omega));
+  double worst_a = 0.0, worst_b = 0.0;
+  for (std::size_t i = 1; i + 1 < hull.x.size(); ++i) {
+    double amax = 0.0, bmax = 0.0;
+    for (std::size_t f = 0; f < sb.size(); ++f) amax = std::max(amax, std::abs(sb[f].a33[i])), bmax = std::max(bmax, std::abs(sb[f].b33[i]));
+    for (std::size_t f = 0; f < sb.size(); ++f) {
+      worst_a = std::max(worst_a, std::abs(sa[f].a33[i] - sb[f].a33[i]) / amax);
+      worst_b = std::max(worst_b, std::abs(sa[f].b33[i] - sb[f].b33[i]) / bmax);
+    }
+  }
+  EXPECT_LT(worst_a, 1e-5);
+  EXPECT_LT(worst_b, 1e-5);
+  std::printf("2 against 4 Gauss points: a33 %.2e, b33 %.2e of their largest values\n", worst_a, worst_b);
 }
 
 TEST(StripTheory, InvalidInput) {
