@@ -15,8 +15,11 @@ speeds), deep water, the CLI's and the Python package's defaults otherwise.
            and responses(), the arrays handed to numpy), per speed.
 
 Run (after `cmake --build --preset default --target nami_cli _core`):
-    PYTHONPATH=build/python .venv/bin/python bench/strip_theory_speed.py [--repeat 3]
+    PYTHONPATH=build/python .venv/bin/python bench/strip_theory_speed.py [--repeat 3] [--cli build/bin/nami]
+A build without the `threads` argument of nami.ship.motions (before issue 11's stripspeed change) is measured with
+its default (every core) in the Python and library rows of both thread counts.
 """
+import inspect
 import argparse
 import os
 import resource
@@ -57,11 +60,13 @@ def best_of(repeat, run, cpu_clock):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--cli", default=str(CLI), help="the nami executable")
     args = parser.parse_args()
     import nami
     from nami import ship
 
     compiled = nami._core.ship
+    has_threads = "threads" in inspect.signature(ship.motions).parameters
     g = 9.80665
     length = WIGLEY[0]
     print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load average {os.getloadavg()}, "
@@ -72,25 +77,28 @@ def main():
         for threads in (1, 2):
             def cli():
                 for fn in FROUDE:
-                    subprocess.run([str(CLI), "ship", "motions", "--wigley", ",".join(map(str, WIGLEY)), "--stations", "21",
+                    subprocess.run([args.cli, "ship", "motions", "--wigley", ",".join(map(str, WIGLEY)), "--stations", "21",
                                     "--froude", str(fn), "--headings-deg", "0:180:15", "--omega", "1:15.7:0.3",
                                     "--heave-rao", str(Path(tmp) / "h.csv"), "--pitch-rao", str(Path(tmp) / "p.csv"),
                                     "--threads", str(threads)], check=True, stdout=subprocess.DEVNULL)
 
             def python():
                 for fn in FROUDE:
-                    ship.motions(wigley=WIGLEY, omega=OMEGA, headings_deg=HEADINGS_DEG, froude=fn, threads=threads)
+                    extra = {"threads": threads} if has_threads else {}
+                    ship.motions(wigley=WIGLEY, omega=OMEGA, headings_deg=HEADINGS_DEG, froude=fn, **extra)
 
             def library():
                 heading = np.radians(HEADINGS_DEG)
                 for fn in FROUDE:
+                    extra = (threads,) if has_threads else ()
                     compiled.wigley_motions(*WIGLEY, 21, 20, OMEGA, heading, fn * np.sqrt(g * length), 0.0, 0.0, g, 1025.0, 32,
-                                            threads)
+                                            *extra)
 
             for name, run, clock in (("CLI", cli, child_cpu), ("Python", python, time.process_time),
                                      ("library", library, time.process_time)):
                 cpu, wall = best_of(args.repeat, run, clock)
-                print(f"| {threads} | {name} | {cpu:.3f} | {wall:.3f} |", flush=True)
+                label = threads if name == "CLI" or has_threads else "default (all)"
+                print(f"| {label} | {name} | {cpu:.3f} | {wall:.3f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@
 
 namespace nami::ship {
 
-namespace {
+namespace exponential_integral {
 
 constexpr double euler_gamma = 0.577215664901532860606512090082402431;
 
@@ -55,14 +55,16 @@ void validate(Complex z) {
   if (z == Complex(0.0, 0.0)) throw InvalidArgument("E1: z must be != 0 (logarithmic singularity), got 0");
 }
 
-}  // namespace
+}  // namespace exponential_integral
 
 Complex exponential_integral_e1(Complex z) {
+  using namespace exponential_integral;
   validate(z);
   return use_series(z) ? series(z) : std::exp(-z) * scaled_continued_fraction(z);
 }
 
 Complex scaled_exponential_integral_e1(Complex z) {
+  using namespace exponential_integral;
   validate(z);
   return use_series(z) ? std::exp(z) * series(z) : scaled_continued_fraction(z);
 }
