@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "nami/core/error.hpp"
 #include "nami/hydro/rectangle.hpp"
@@ -201,7 +202,12 @@ TEST(Section, HeaveRadiationIsTheWholeSolvesHeave) {
   // irregular frequency K b = 2.3953 of IrregularFrequencyIsRemoved among the points). The series against the Green
   // function at every point pair (low_frequency_series = false) to 1e-12.
   const auto off = rectangle_offsets(1.0, 0.5, 6, 4);
-  for (const bool interior : {true, false}) {
+#ifdef NAMI_SANITIZE_BUILD
+  const std::vector<bool> variants{true};
+#else
+  const std::vector<bool> variants{true, false};
+#endif
+  for (const bool interior : variants) {
     SectionOptions o;
     o.min_panels = 24;
     o.remove_irregular_frequencies = interior;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "nami/core/complex.hpp"
 #include "nami/core/error.hpp"
@@ -218,7 +219,12 @@ TEST(StripTheory, TwoGaussPointsPerPanelAreEnough) {
   const Hull hull = wigley();
   const StripTheory a(hull, deep, two), b(hull, deep, four);
   std::vector<StripTheory::Sectional> sa, sb;
-  for (const double omega : {0.3, 1.5, 4.0, 7.0, 12.0, 22.0}) sa.push_back(a.sectional(omega)), sb.push_back(b.sectional(omega));
+#ifdef NAMI_SANITIZE_BUILD
+  const std::vector<double> frequencies{0.3, 7.0, 22.0};
+#else
+  const std::vector<double> frequencies{0.3, 1.5, 4.0, 7.0, 12.0, 22.0};
+#endif
+  for (const double omega : frequencies) sa.push_back(a.sectional(omega)), sb.push_back(b.sectional(omega));
   double worst_a = 0.0, worst_b = 0.0;
   for (std::size_t i = 1; i + 1 < hull.x.size(); ++i) {
     double amax = 0.0, bmax = 0.0;
