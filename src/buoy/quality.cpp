@@ -16,12 +16,10 @@ std::string num(std::size_t v) { return std::to_string(v); }
 std::string pct(double fraction) { return check::format_number(std::round(fraction * 1e5) / 1e3) + " %"; }
 
 
-// Robust standard deviation 1.4826 MAD of the finite values.
-double robust_sigma(const std::vector<double>& x, double centre) {
-  std::vector<double> deviation;
-  deviation.reserve(x.size());
-  for (double v : x)
-    if (std::isfinite(v)) deviation.push_back(std::abs(v - centre));
+// Robust standard deviation 1.4826 MAD of finite values.
+double robust_sigma(const std::vector<double>& finite, double centre) {
+  std::vector<double> deviation(finite.size());
+  for (std::size_t i = 0; i < finite.size(); ++i) deviation[i] = std::abs(finite[i] - centre);
   return 1.4826 * upper_median(deviation);
 }
 
@@ -116,30 +114,45 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     // Spikes: robust outliers from the median; then, in the same pass over the despiked samples, flat lines
     // (identical consecutive finite samples), the range and the first differences.
     std::vector<double> finite;
-    finite.reserve(n - missing);
-    for (double v : x)
-      if (std::isfinite(v)) finite.push_back(v);
+    if (missing == 0) {
+      finite = x;  // every sample finite (the usual record): a copy, no test per sample
+    } else {
+      finite.reserve(n - missing);
+      for (double v : x)
+        if (std::isfinite(v)) finite.push_back(v);
+    }
     const double centre = upper_median(finite), sigma = robust_sigma(finite, centre);
     const auto [lo, hi] = o.use_default_ranges ? default_range(record.channels[c].kind)
                                                 : std::pair{-std::numeric_limits<double>::infinity(),
                                                             std::numeric_limits<double>::infinity()};
     const double spike_limit = sigma > 0.0 ? o.spike_threshold * sigma : std::numeric_limits<double>::infinity();
     std::size_t spikes = 0, out_of_range = 0, flat = 1, longest_flat = 1;
-    std::vector<double> differences;
-    differences.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      double& v = x[i];
+    for (double& v : x)
       if (std::isfinite(v) && std::abs(v - centre) > spike_limit) {
         v = std::nan("");
         ++spikes;
       }
-      if (i == 0) continue;
-      flat = (std::isfinite(v) && v == x[i - 1]) ? flat + 1 : 1;
-      longest_flat = std::max(longest_flat, flat);
-      if (std::isfinite(v) && std::isfinite(x[i - 1])) differences.push_back(v - x[i - 1]);
+    // Flat lines (identical consecutive finite samples), the range and the first differences of the despiked
+    // samples; without missing samples or spikes every sample is finite and the loops need no test per sample.
+    std::vector<double> differences;
+    if (missing == 0 && spikes == 0) {
+      differences.resize(n - 1);
+      for (std::size_t i = 1; i < n; ++i) {
+        flat = x[i] == x[i - 1] ? flat + 1 : 1;
+        longest_flat = std::max(longest_flat, flat);
+        differences[i - 1] = x[i] - x[i - 1];
+      }
+      for (double v : x) out_of_range += static_cast<std::size_t>(v < lo) | static_cast<std::size_t>(v > hi);
+    } else {
+      differences.reserve(n);
+      for (std::size_t i = 1; i < n; ++i) {
+        flat = (std::isfinite(x[i]) && x[i] == x[i - 1]) ? flat + 1 : 1;
+        longest_flat = std::max(longest_flat, flat);
+        if (std::isfinite(x[i]) && std::isfinite(x[i - 1])) differences.push_back(x[i] - x[i - 1]);
+      }
+      for (double v : x)
+        if (std::isfinite(v) && (v < lo || v > hi)) ++out_of_range;
     }
-    for (double v : x)
-      if (std::isfinite(v) && (v < lo || v > hi)) ++out_of_range;
     const double spike_fraction = static_cast<double>(spikes) / static_cast<double>(n);
     add(name, "spikes", spike_fraction <= o.max_spike_fraction, spikes,
         num(spikes) + " samples beyond " + num(o.spike_threshold) + " robust sigmas (" + pct(spike_fraction) + ", limit " +
