@@ -407,14 +407,7 @@ BandEstimate fit_exponential(const Equations& eq, const DirectionGrid& grid, con
         break;
       }
     }
-    OrderFit f;
-    f.p = std::move(p);
-    f.d = std::move(d);
-    f.r = std::move(r);
-    f.cost = cost;
-    f.converged = converged;
-    f.iterations = it + 1;
-    return f;
+    return OrderFit{std::move(p), std::move(d), std::move(r), cost, converged, it + 1};
   };
 
   BandEstimate best;

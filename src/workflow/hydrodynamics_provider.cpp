@@ -95,23 +95,34 @@ class BemProvider : public HydrodynamicsProvider {
   }
 };
 
-class ImportProvider : public HydrodynamicsProvider {
+// The providers whose coefficients come from a file: the same checks and the same 3-D step (the restoring from the
+// case's mesh, the motions from its mass properties); they differ in the reader and the method's description.
+class CoefficientFileProvider : public HydrodynamicsProvider {
  public:
-  [[nodiscard]] std::string name() const override { return "import"; }
   [[nodiscard]] std::string skip_reason(const Case&) const override { return {}; }
   void validate(const Case& c) const override {
     (void)read(c);
     (void)case_rigid_body(c);
   }
   [[nodiscard]] HydrodynamicTables tables(const Case& c) const override {
-    bem::BemResults results = read(c);
-    return tables_from_coefficients(c, std::move(results), case_mesh(c), "import",
-                                    "coefficients imported from " + c.hydrodynamics.file.string() +
-                                        " (capytaine layout); restoring from the case's mesh; no mean drift (the file has no Kochin functions)");
+    return tables_from_coefficients(c, read(c), case_mesh(c), name(), method(c));
   }
 
  private:
-  static bem::BemResults read(const Case& c) {
+  [[nodiscard]] virtual bem::BemResults read(const Case& c) const = 0;
+  [[nodiscard]] virtual std::string method(const Case& c) const = 0;
+};
+
+class ImportProvider : public CoefficientFileProvider {
+ public:
+  [[nodiscard]] std::string name() const override { return "import"; }
+
+ private:
+  [[nodiscard]] std::string method(const Case& c) const override {
+    return "coefficients imported from " + c.hydrodynamics.file.string() +
+           " (capytaine layout); restoring from the case's mesh; no mean drift (the file has no Kochin functions)";
+  }
+  [[nodiscard]] bem::BemResults read(const Case& c) const override {
     bem::BemResults r;
     try {
       r = io::read_bem_netcdf(c.hydrodynamics.file);
@@ -135,26 +146,19 @@ class ImportProvider : public HydrodynamicsProvider {
 // WAMIT output files (io::read_wamit): PREFIX.1 and .3 (or .2) dimensionalised with ULEN and the case's rho and g,
 // about the reference point the case names (WAMIT's files do not record it: nami hydro bem writes them about
 // --rotation-centre). The restoring comes from the case's mesh, as for import.
-class WamitProvider : public HydrodynamicsProvider {
+class WamitProvider : public CoefficientFileProvider {
  public:
   [[nodiscard]] std::string name() const override { return "wamit"; }
-  [[nodiscard]] std::string skip_reason(const Case&) const override { return {}; }
-  void validate(const Case& c) const override {
-    (void)read(c);
-    (void)case_rigid_body(c);
-  }
-  [[nodiscard]] HydrodynamicTables tables(const Case& c) const override {
-    bem::BemResults results = read(c);
-    const auto& p = c.hydrodynamics.reference_point;
-    return tables_from_coefficients(c, std::move(results), case_mesh(c), "wamit",
-                                    "coefficients read from the WAMIT files " + c.hydrodynamics.file.string() + ".1/.3 (ULEN " +
-                                        check::format_number(c.hydrodynamics.wamit_ulen) + " m, about (" + check::format_number(p[0]) +
-                                        ", " + check::format_number(p[1]) + ", " + check::format_number(p[2]) +
-                                        ") m); restoring from the case's mesh; no mean drift (the files hold no Kochin functions)");
-  }
 
  private:
-  static bem::BemResults read(const Case& c) {
+  [[nodiscard]] std::string method(const Case& c) const override {
+    const auto& p = c.hydrodynamics.reference_point;
+    return "coefficients read from the WAMIT files " + c.hydrodynamics.file.string() + ".1/.3 (ULEN " +
+           check::format_number(c.hydrodynamics.wamit_ulen) + " m, about (" + check::format_number(p[0]) + ", " +
+           check::format_number(p[1]) + ", " + check::format_number(p[2]) +
+           ") m); restoring from the case's mesh; no mean drift (the files hold no Kochin functions)";
+  }
+  [[nodiscard]] bem::BemResults read(const Case& c) const override {
     bem::BemResults r;
     try {
       r = io::read_wamit(c.hydrodynamics.file.string(), c.hydrodynamics.wamit_ulen, c.environment).results;

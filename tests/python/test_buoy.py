@@ -69,13 +69,19 @@ def test_analyze_a_simulated_displacement_buoy():
     assert float(ds.efth.sum() * step * a["bandwidth"]) == pytest.approx(a["hm0"] ** 2 / 16, rel=1e-9)
 
 
-def test_emep_max_order_limits_the_fit():
+def triplet_record(duration, directions, seed):
+    """A simulated heave / east / north displacement record (JONSWAP Hs 2 m, Tp 9 s, cos^2s s = 15 about 0.3 rad,
+    depth 50 m, 0.5 s steps) of `duration` [s] from `directions` wave components per frequency."""
     env = core.Environment(9.80665, 1025.0, 50.0)
-    dirs = np.linspace(-np.pi, np.pi, 120, endpoint=False)
-    r = simulate.simulate(spectra.JonswapSpectrum(2.0, 9.0), 1800.0, 0.5, ["elevation", "displacement_x", "displacement_y"],
-                          mean_direction=0.3, spreading=spectra.Cos2sSpreading(15.0), directions=dirs, seed=5,
+    dirs = np.linspace(-np.pi, np.pi, directions, endpoint=False)
+    r = simulate.simulate(spectra.JonswapSpectrum(2.0, 9.0), duration, 0.5, ["elevation", "displacement_x", "displacement_y"],
+                          mean_direction=0.3, spreading=spectra.Cos2sSpreading(15.0), directions=dirs, seed=seed,
                           method="random-amplitude", environment=env, omega_max=2.5)
-    record = {"time_step": 0.5, "channels": ["elevation", "displacement_x", "displacement_y"], "samples": r["channels"]}
+    return {"time_step": 0.5, "channels": ["elevation", "displacement_x", "displacement_y"], "samples": r["channels"]}
+
+
+def test_emep_max_order_limits_the_fit():
+    record = triplet_record(1800.0, 120, seed=5)
     kw = dict(method="emep", depth=50.0, freq_min_hz=0.04, freq_max_hz=0.38, allow_no_convergence=True)
     first = buoy.analyze(record, emep_max_order=1, **kw)
     full = buoy.analyze(record, **kw)
@@ -90,19 +96,14 @@ def test_emep_max_order_limits_the_fit():
 
 
 def test_analysis_without_quality_control():
-    env = core.Environment(9.80665, 1025.0, 50.0)
-    dirs = np.linspace(-np.pi, np.pi, 60, endpoint=False)
-    r = simulate.simulate(spectra.JonswapSpectrum(2.0, 9.0), 1200.0, 0.5, ["elevation", "displacement_x", "displacement_y"],
-                          mean_direction=0.3, spreading=spectra.Cos2sSpreading(15.0), directions=dirs, seed=6,
-                          method="random-amplitude", environment=env, omega_max=2.5)
-    record = {"time_step": 0.5, "channels": ["elevation", "displacement_x", "displacement_y"], "samples": r["channels"]}
+    record = triplet_record(1200.0, 60, seed=6)
     kw = dict(method="mlm", depth=50.0, freq_min_hz=0.04, freq_max_hz=0.38)
     checked, unchecked = buoy.analyze(record, **kw), buoy.analyze(record, quality_control=False, **kw)
     # A clean record passes QC unchanged (nothing to repair): the analysis is the same; without QC no tests are reported.
     assert checked["quality"]["passed"] and len(checked["quality"]["tests"]) == 18
     assert unchecked["quality"]["tests"] == []
     np.testing.assert_array_equal(unchecked["efth"], checked["efth"])
-    bad = dict(record, samples=np.array(r["channels"]))
+    bad = dict(record, samples=np.array(record["samples"]))
     bad["samples"][1, 77] = np.nan
     repaired = buoy.analyze(bad, **kw)  # QC interpolates a single missing sample
     assert repaired["analysed"] and [t["count"] for t in repaired["quality"]["tests"] if t["test"] == "missing"] == [0, 1, 0]
