@@ -72,13 +72,23 @@ DirectionalAnalysis analyze(const Record& input, const AnalysisOptions& o) {
   DirectionalAnalysis out;
   out.method = std::string(to_string(o.method));
   out.spectral_method = std::string(to_string(o.spectral));
-  Record record = input;
+  // The record as given unless quality control repaired a channel (then a copy holds the repaired samples).
+  Record repaired_record;
+  const Record* analysed = &input;
   if (o.run_quality_control) {
-    out.quality = quality_control(record, o.quality);
+    std::vector<std::vector<double>> repaired;
+    out.quality = quality_check(input, o.quality, repaired);
     if (!out.quality.passed) return out;
+    if (std::any_of(repaired.begin(), repaired.end(), [](const auto& r) { return !r.empty(); })) {
+      repaired_record = input;
+      for (std::size_t c = 0; c < repaired.size(); ++c)
+        if (!repaired[c].empty()) repaired_record.samples[c] = std::move(repaired[c]);
+      analysed = &repaired_record;
+    }
   } else {
-    for (const auto& s : record.samples) check::all_finite(s, "record samples", "-");
+    for (const auto& s : input.samples) check::all_finite(s, "record samples", "-");
   }
+  const Record& record = *analysed;
 
   CrossSpectra spectra = o.spectral == SpectralMethod::welch
                              ? welch(record.samples, record.time_step, o.welch)

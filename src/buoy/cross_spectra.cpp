@@ -16,10 +16,13 @@ using complex = std::complex<double>;
 
 std::vector<double> window_values(Window window, std::size_t n) {
   std::vector<double> w(n, 1.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double phase = two_pi * static_cast<double>(i) / static_cast<double>(n);  // periodic form for Welch
-    if (window == Window::hann) w[i] = 0.5 * (1.0 - std::cos(phase));
-    if (window == Window::hamming) w[i] = 0.54 - 0.46 * std::cos(phase);
+  if (window == Window::rectangular) return w;
+  const double a = window == Window::hann ? 0.5 : 0.54, b = 1.0 - a;
+  // Periodic form for Welch; cos(2 pi i / n) = cos(2 pi (n - i) / n): each cosine serves both halves.
+  for (std::size_t i = 0; 2 * i <= n; ++i) {
+    const double c = std::cos(two_pi * static_cast<double>(i) / static_cast<double>(n));
+    w[i] = a - b * c;
+    if (i > 0) w[n - i] = w[i];
   }
   return w;
 }
@@ -31,8 +34,11 @@ double lag_window(Window window, double ratio) {
   return 1.0;
 }
 
-// Removes the least-squares line a + b n from x.
-void remove_trend(std::vector<double>& x) {
+// The least-squares line a + b n through x: {mean of x, slope b, mean of n}.
+struct Trend {
+  double mean_x, slope, mean_i;
+};
+Trend trend_of(std::span<const double> x) {
   const double n = static_cast<double>(x.size());
   // Sums in four lanes (one accumulator would wait on every add).
   double lane_x[4] = {0.0, 0.0, 0.0, 0.0}, lane_xy[4] = {0.0, 0.0, 0.0, 0.0};
@@ -50,8 +56,20 @@ void remove_trend(std::vector<double>& x) {
   const double sxy = (lane_xy[0] + lane_xy[1]) + (lane_xy[2] + lane_xy[3]);
   const double mean_i = (n - 1.0) / 2.0, mean_x = sx / n;
   const double sii = n * (n * n - 1.0) / 12.0;
-  const double slope = (sxy - n * mean_i * mean_x) / sii;
-  for (std::size_t j = 0; j < x.size(); ++j) x[j] -= mean_x + slope * (static_cast<double>(j) - mean_i);
+  return {mean_x, (sxy - n * mean_i * mean_x) / sii, mean_i};
+}
+
+// Removes the least-squares line a + b n from x.
+void remove_trend(std::vector<double>& x) {
+  const Trend t = trend_of(x);
+  for (std::size_t j = 0; j < x.size(); ++j) x[j] -= t.mean_x + t.slope * (static_cast<double>(j) - t.mean_i);
+}
+
+// out = (x - its least-squares line, when detrend) * w: one pass from the record into the FFT's input.
+void detrended_windowed(std::span<const double> x, const std::vector<double>& w, bool detrend, std::vector<double>& out) {
+  const Trend t = detrend ? trend_of(x) : Trend{0.0, 0.0, 0.0};
+  for (std::size_t j = 0; j < x.size(); ++j)
+    out[j] = (x[j] - (t.mean_x + t.slope * (static_cast<double>(j) - t.mean_i))) * w[j];
 }
 
 void validate_channels(std::span<const std::vector<double>> channels, double time_step, std::size_t minimum) {
@@ -113,6 +131,23 @@ double regularized_gamma_p(double a, double x) {
   return 1.0 - std::exp(log_prefactor) * h;
 }
 
+// Welch's equivalent degrees of freedom of `samples` in segments windowed by w (Welch 1967; Percival & Walden 1993).
+double welch_dof(std::size_t samples, const WelchOptions& o, const std::vector<double>& w) {
+  const std::size_t shift = o.segment_length - o.overlap;
+  const std::size_t segments = (samples - o.overlap) / shift;
+  double norm = 0.0;
+  for (double v : w) norm += v * v;
+  double sum = 0.0;
+  for (std::size_t m = 1; m < segments; ++m) {
+    if (m * shift >= o.segment_length) break;
+    double rho = 0.0;
+    for (std::size_t i = 0; i + m * shift < o.segment_length; ++i) rho += w[i] * w[i + m * shift];
+    rho /= norm;
+    sum += (1.0 - static_cast<double>(m) / static_cast<double>(segments)) * rho * rho;
+  }
+  return 2.0 * static_cast<double>(segments) / (1.0 + 2.0 * sum);
+}
+
 }  // namespace
 
 std::string_view to_string(Window window) {
@@ -153,20 +188,7 @@ CrossSpectra CrossSpectra::restricted(double omega_min, double omega_max) const 
 }
 
 double welch_degrees_of_freedom(std::size_t samples, const WelchOptions& o) {
-  const std::size_t shift = o.segment_length - o.overlap;
-  const std::size_t segments = (samples - o.overlap) / shift;
-  const auto w = window_values(o.window, o.segment_length);
-  double norm = 0.0;
-  for (double v : w) norm += v * v;
-  double sum = 0.0;
-  for (std::size_t m = 1; m < segments; ++m) {
-    if (m * shift >= o.segment_length) break;
-    double rho = 0.0;
-    for (std::size_t i = 0; i + m * shift < o.segment_length; ++i) rho += w[i] * w[i + m * shift];
-    rho /= norm;
-    sum += (1.0 - static_cast<double>(m) / static_cast<double>(segments)) * rho * rho;
-  }
-  return 2.0 * static_cast<double>(segments) / (1.0 + 2.0 * sum);
+  return welch_dof(samples, o, window_values(o.window, o.segment_length));
 }
 
 CrossSpectra welch(std::span<const std::vector<double>> channels, double time_step, const WelchOptions& o) {
@@ -189,13 +211,12 @@ CrossSpectra welch(std::span<const std::vector<double>> channels, double time_st
   for (std::size_t k = 1; k <= bins; ++k) out.omega[k - 1] = static_cast<double>(k) * out.bandwidth;
   out.values.assign(bins * nc * nc, complex(0.0, 0.0));
   Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);  // bins 0 .. L/2 only: the rest are their conjugates
   std::vector<std::vector<complex>> spectra(nc);
   std::vector<double> segment(L);
   for (std::size_t s = 0; s < segments; ++s) {
     for (std::size_t c = 0; c < nc; ++c) {
-      std::copy_n(channels[c].begin() + static_cast<std::ptrdiff_t>(s * shift), L, segment.begin());
-      if (o.detrend) remove_trend(segment);
-      for (std::size_t i = 0; i < L; ++i) segment[i] *= w[i];
+      detrended_windowed(std::span<const double>(channels[c]).subspan(s * shift, L), w, o.detrend, segment);
       fft.fwd(spectra[c], segment);
     }
     // Eigen's forward FFT has kernel e^{-i omega t}: conj(F) is the e^{+i omega t} transform, which
@@ -217,7 +238,7 @@ CrossSpectra welch(std::span<const std::vector<double>> channels, double time_st
       }
     }
   }
-  out.degrees_of_freedom = welch_degrees_of_freedom(samples, o);
+  out.degrees_of_freedom = welch_dof(samples, o, w);
   merge_bands(out, o.merge_bins);
   return out;
 }
@@ -270,15 +291,22 @@ CrossSpectra blackman_tukey(std::span<const std::vector<double>> channels, doubl
 double chi_square_quantile(double nu, double probability) {
   check::positive(nu, "nu", "-");
   if (!(probability > 0.0 && probability < 1.0)) check::fail("probability", "-", "in (0, 1)", probability);
-  const double a = 0.5 * nu;
-  // Bracket then bisect on P(a, x/2) = probability (monotone in x); 200 halvings reach double precision.
+  const double a = 0.5 * nu, log_norm = std::lgamma(a) + a * std::log(2.0);
+  // Newton on F(x) = P(a, x/2) - probability with F'(x) = x^(a-1) e^(-x/2) / (2^a Gamma(a)), the chi-square
+  // density; a step leaving the bracket [lo, hi] (F(lo) < 0 <= F(hi)) bisects instead, so it cannot diverge.
   double lo = 0.0, hi = std::max(1.0, nu);
   while (regularized_gamma_p(a, 0.5 * hi) < probability) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (regularized_gamma_p(a, 0.5 * mid) < probability ? lo : hi) = mid;
+  double x = std::max(0.5 * (lo + hi), 1e-3 * hi);
+  for (int i = 0; i < 200; ++i) {
+    const double f = regularized_gamma_p(a, 0.5 * x) - probability;
+    (f < 0.0 ? lo : hi) = x;
+    const double density = std::exp((a - 1.0) * std::log(x) - 0.5 * x - log_norm);
+    double next = x - f / density;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) <= 1e-15 * x || hi - lo <= 1e-15 * hi) return next;
+    x = next;
   }
-  return 0.5 * (lo + hi);
+  return x;
 }
 
 ConfidenceFactors chi_square_confidence(double nu, double confidence) {

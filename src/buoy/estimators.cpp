@@ -84,6 +84,30 @@ Matrix scaled_loaded_inverse(const Matrix& input, double& loading) {
   for (Eigen::Index i = 0; i < n; ++i) scale[i] = 1.0 / std::sqrt(std::max(G(i, i).real(), 1e-300));
   const Mat Gs = scale.asDiagonal() * G * scale.asDiagonal();
   loading = 1e-9;
+  if constexpr (Mat::RowsAtCompileTime == 3) {
+    // A triplet: the inverse of the Hermitian 3 x 3 by its adjugate, positive definite when its leading minors are
+    // (Sylvester's criterion, the test LDLT's pivots make below); no factorisation and no solve per band.
+    for (int attempt = 0; attempt < 12; ++attempt, loading *= 10.0) {
+      const double a = Gs(0, 0).real() + loading, d = Gs(1, 1).real() + loading, f = Gs(2, 2).real() + loading;
+      const complex b = Gs(0, 1), c = Gs(0, 2), e = Gs(1, 2);
+      const double c00 = d * f - std::norm(e), c11 = a * f - std::norm(c), c22 = a * d - std::norm(b);
+      const double det = a * c00 - f * std::norm(b) - d * std::norm(c) + 2.0 * (b * e * std::conj(c)).real();
+      if (!(a > 0.0 && c22 > 0.0 && det > 0.0)) continue;
+      const double r = 1.0 / det;
+      Mat inverse;
+      inverse(0, 0) = c00 * r;
+      inverse(1, 1) = c11 * r;
+      inverse(2, 2) = c22 * r;
+      inverse(0, 1) = (c * std::conj(e) - b * f) * r;
+      inverse(0, 2) = (b * e - c * d) * r;
+      inverse(1, 2) = (c * std::conj(b) - a * e) * r;
+      inverse(1, 0) = std::conj(inverse(0, 1));
+      inverse(2, 0) = std::conj(inverse(0, 2));
+      inverse(2, 1) = std::conj(inverse(1, 2));
+      return scale.asDiagonal() * inverse * scale.asDiagonal();
+    }
+    loading = 1e-9;  // no loading made it positive definite: the general path below, as before
+  }
   Eigen::LDLT<Mat> ldlt;
   for (int attempt = 0; attempt < 12; ++attempt) {
     ldlt.compute(Gs + loading * Mat::Identity(n, n));
@@ -511,8 +535,8 @@ DirectionGrid::DirectionGrid(std::span<const double> values) : theta(values.begi
   for (std::size_t q = 0; q < n; ++q) {
     cos1[q] = std::cos(theta[q]);
     sin1[q] = std::sin(theta[q]);
-    cos2[q] = std::cos(2.0 * theta[q]);
-    sin2[q] = std::sin(2.0 * theta[q]);
+    cos2[q] = (cos1[q] - sin1[q]) * (cos1[q] + sin1[q]);  // the double angle: no second sine and cosine
+    sin2[q] = 2.0 * sin1[q] * cos1[q];
   }
 }
 

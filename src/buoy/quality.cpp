@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "nami/core/check.hpp"
 #include "nami/core/selection.hpp"
@@ -16,11 +17,12 @@ std::string num(std::size_t v) { return std::to_string(v); }
 std::string pct(double fraction) { return check::format_number(std::round(fraction * 1e5) / 1e3) + " %"; }
 
 
-// Robust standard deviation 1.4826 MAD of finite values.
-double robust_sigma(const std::vector<double>& finite, double centre) {
-  std::vector<double> deviation(finite.size());
-  for (std::size_t i = 0; i < finite.size(); ++i) deviation[i] = std::abs(finite[i] - centre);
-  return 1.4826 * upper_median(deviation);
+// Robust standard deviation 1.4826 MAD of finite values, the deviations formed in `scratch` (one buffer for every
+// channel instead of one allocation per call).
+double robust_sigma(std::span<const double> finite, double centre, std::vector<double>& scratch) {
+  scratch.resize(finite.size());
+  for (std::size_t i = 0; i < finite.size(); ++i) scratch[i] = std::abs(finite[i] - centre);
+  return 1.4826 * upper_median(scratch);
 }
 
 // Fills NaN runs by linear interpolation between their finite neighbours (or the nearest one at the ends).
@@ -68,7 +70,7 @@ std::string QualityReport::summary() const {
   return out;
 }
 
-QualityReport quality_control(Record& record, const QualityOptions& o) {
+QualityReport quality_check(const Record& record, const QualityOptions& o, std::vector<std::vector<double>>& repaired) {
   record.validate();
   check::in_range(o.max_missing_fraction, 0.0, 1.0, "max_missing_fraction", "-");
   check::in_range(o.max_spike_fraction, 0.0, 1.0, "max_spike_fraction", "-");
@@ -81,29 +83,40 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     report.tests.push_back({channel, test, passed, count, std::move(detail)});
     report.passed = report.passed && passed;
   };
-  std::vector<std::vector<double>> repaired = record.samples;
-  // Samples smaller in magnitude than every fill value cannot be one (a branch the predictor always gets right,
-  // instead of a search of the fill values per sample).
+  repaired.assign(record.channels.size(), {});
+  // Samples smaller in magnitude than every fill value are finite and cannot be one: a branch the predictor always
+  // gets right, instead of a finiteness test and a search of the fill values per sample.
   double fill_floor = std::numeric_limits<double>::infinity();
   for (double f : o.fill_values) fill_floor = std::min(fill_floor, std::abs(f));
-  auto is_fill = [&](double v) {
-    return !(std::abs(v) < fill_floor) && std::find(o.fill_values.begin(), o.fill_values.end(), v) != o.fill_values.end();
+  auto is_missing = [&](double v) {
+    return !(std::abs(v) < fill_floor) &&
+           (!std::isfinite(v) || std::find(o.fill_values.begin(), o.fill_values.end(), v) != o.fill_values.end());
   };
+  std::vector<double> finite, differences, scratch;
   for (std::size_t c = 0; c < record.channels.size(); ++c) {
     const std::string name = record.channels[c].name.empty() ? std::string(to_string(record.channels[c].kind))
                                                              : record.channels[c].name;
-    std::vector<double>& x = repaired[c];
+    // The channel as recorded until a repair is needed; then its copy in repaired[c] (fill values and spikes NaN).
+    std::vector<double>& copy = repaired[c];
+    const std::vector<double>* x = &record.samples[c];
+    auto repair = [&]() -> std::vector<double>& {
+      if (copy.empty()) copy = *x;
+      x = &copy;
+      return copy;
+    };
     // Missing samples and gaps.
     std::size_t missing = 0, longest = 0, run = 0;
-    for (double& v : x) {
-      if (is_fill(v)) v = std::nan("");
-      if (!std::isfinite(v)) {
+    for (double v : *x) {
+      if (is_missing(v)) {
         ++missing;
         longest = std::max(longest, ++run);
       } else {
         run = 0;
       }
     }
+    if (missing > 0)
+      for (double& v : repair())
+        if (is_missing(v)) v = std::nan("");
     const double missing_fraction = static_cast<double>(missing) / static_cast<double>(n);
     add(name, "missing", missing_fraction <= o.max_missing_fraction, missing,
         num(missing) + " of " + num(n) + " samples missing or fill-valued (" + pct(missing_fraction) + ", limit " +
@@ -111,48 +124,45 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     add(name, "gaps", longest <= o.max_gap, longest,
         "longest gap " + num(longest) + " samples (limit " + num(o.max_gap) + "; shorter gaps are interpolated)");
     if (missing == n) continue;
-    // Spikes: robust outliers from the median; then, in the same pass over the despiked samples, flat lines
-    // (identical consecutive finite samples), the range and the first differences.
-    std::vector<double> finite;
-    if (missing == 0) {
-      finite = x;  // every sample finite (the usual record): a copy, no test per sample
-    } else {
-      finite.reserve(n - missing);
-      for (double v : x)
+    // Spikes: robust outliers from the median of the finite samples (every sample in the usual record).
+    std::span<const double> finite_values(*x);
+    if (missing > 0) {
+      finite.clear();
+      for (double v : *x)
         if (std::isfinite(v)) finite.push_back(v);
+      finite_values = finite;
     }
-    const double centre = upper_median(finite), sigma = robust_sigma(finite, centre);
+    const double centre = upper_median(finite_values), sigma = robust_sigma(finite_values, centre, scratch);
     const auto [lo, hi] = o.use_default_ranges ? default_range(record.channels[c].kind)
                                                 : std::pair{-std::numeric_limits<double>::infinity(),
                                                             std::numeric_limits<double>::infinity()};
     const double spike_limit = sigma > 0.0 ? o.spike_threshold * sigma : std::numeric_limits<double>::infinity();
-    std::size_t spikes = 0, out_of_range = 0, flat = 1, longest_flat = 1;
-    for (double& v : x)
-      if (std::isfinite(v) && std::abs(v - centre) > spike_limit) {
-        v = std::nan("");
-        ++spikes;
-      }
+    // A NaN compares false: no spike, out of range, flat run or difference is counted from a missing sample.
+    std::size_t spikes = 0;
+    for (double v : *x) spikes += static_cast<std::size_t>(std::abs(v - centre) > spike_limit);
+    if (spikes > 0)
+      for (double& v : repair())
+        if (std::abs(v - centre) > spike_limit) v = std::nan("");
     // Flat lines (identical consecutive finite samples), the range and the first differences of the despiked
     // samples; without missing samples or spikes every sample is finite and the loops need no test per sample.
-    std::vector<double> differences;
+    const std::vector<double>& y = *x;
+    std::size_t out_of_range = 0, flat = 1, longest_flat = 1;
+    differences.clear();
     if (missing == 0 && spikes == 0) {
       differences.resize(n - 1);
       for (std::size_t i = 1; i < n; ++i) {
-        flat = x[i] == x[i - 1] ? flat + 1 : 1;
+        flat = y[i] == y[i - 1] ? flat + 1 : 1;
         longest_flat = std::max(longest_flat, flat);
-        differences[i - 1] = x[i] - x[i - 1];
+        differences[i - 1] = y[i] - y[i - 1];
       }
-      for (double v : x) out_of_range += static_cast<std::size_t>(v < lo) | static_cast<std::size_t>(v > hi);
     } else {
-      differences.reserve(n);
       for (std::size_t i = 1; i < n; ++i) {
-        flat = (std::isfinite(x[i]) && x[i] == x[i - 1]) ? flat + 1 : 1;
+        flat = y[i] == y[i - 1] ? flat + 1 : 1;
         longest_flat = std::max(longest_flat, flat);
-        if (std::isfinite(x[i]) && std::isfinite(x[i - 1])) differences.push_back(x[i] - x[i - 1]);
+        if (std::isfinite(y[i]) && std::isfinite(y[i - 1])) differences.push_back(y[i] - y[i - 1]);
       }
-      for (double v : x)
-        if (std::isfinite(v) && (v < lo || v > hi)) ++out_of_range;
     }
+    for (double v : y) out_of_range += static_cast<std::size_t>(v < lo) | static_cast<std::size_t>(v > hi);
     const double spike_fraction = static_cast<double>(spikes) / static_cast<double>(n);
     add(name, "spikes", spike_fraction <= o.max_spike_fraction, spikes,
         num(spikes) + " samples beyond " + num(o.spike_threshold) + " robust sigmas (" + pct(spike_fraction) + ", limit " +
@@ -164,11 +174,10 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     add(name, "range", out_of_range == 0, out_of_range,
         num(out_of_range) + " samples outside [" + num(lo) + ", " + num(hi) + "] " + std::string(unit_of(record.channels[c].kind)));
     // Rate of change: robust outliers of the first differences.
-    const double dsigma = robust_sigma(differences, upper_median(differences));
+    const double dsigma = differences.empty() ? 0.0 : robust_sigma(differences, upper_median(differences), scratch);
     std::size_t jumps = 0;
     if (dsigma > 0.0)
-      for (double d : differences)
-        if (std::abs(d) > o.rate_threshold * dsigma) ++jumps;
+      for (double d : differences) jumps += static_cast<std::size_t>(std::abs(d) > o.rate_threshold * dsigma);
     add(name, "rate", jumps == 0, jumps,
         num(jumps) + " steps faster than " + num(o.rate_threshold) + " robust sigmas of the differences (" +
             num(o.rate_threshold * dsigma / record.time_step) + " " + std::string(unit_of(record.channels[c].kind)) + "/s)");
@@ -176,9 +185,17 @@ QualityReport quality_control(Record& record, const QualityOptions& o) {
     if (static_cast<double>(repaired_count) / static_cast<double>(n) > o.max_missing_fraction)
       add(name, "repaired", false, repaired_count,
           num(repaired_count) + " samples would need repair (limit " + pct(o.max_missing_fraction) + ")");
-    interpolate_missing(x);
+    if (!copy.empty()) interpolate_missing(copy);
   }
-  if (report.passed) record.samples = std::move(repaired);
+  return report;
+}
+
+QualityReport quality_control(Record& record, const QualityOptions& o) {
+  std::vector<std::vector<double>> repaired;
+  QualityReport report = quality_check(record, o, repaired);
+  if (report.passed)
+    for (std::size_t c = 0; c < repaired.size(); ++c)
+      if (!repaired[c].empty()) record.samples[c] = std::move(repaired[c]);
   return report;
 }
 

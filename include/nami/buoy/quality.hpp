@@ -41,4 +41,9 @@ struct QualityReport {
 /// the record passes. Fill values become NaN first.
 QualityReport quality_control(Record& record, const QualityOptions& options = {});
 
+/// The same tests without changing `record`: repaired[c] holds channel c with its gaps and spikes interpolated
+/// when it needed repair, and is empty when the channel is used as recorded (the usual case: no copy is made).
+QualityReport quality_check(const Record& record, const QualityOptions& options,
+                            std::vector<std::vector<double>>& repaired);
+
 }  // namespace nami::buoy
