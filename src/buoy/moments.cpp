@@ -166,7 +166,8 @@ std::vector<BandMoments> directional_moments(const CrossSpectra& spectra, std::s
       const complex u = hz * std::conj(cx) / std::abs(hz * std::conj(cx));
       const double gzz = spectra.at(b, z, z).real(), gxx = spectra.at(b, x, x).real(),
                    gyy = spectra.at(b, y, y).real(), gxy = spectra.at(b, x, y).real();
-      const double qzx = (spectra.at(b, z, x) / u).real(), qzy = (spectra.at(b, z, y) / u).real();
+      // Divided by the unit phase u: times its conjugate.
+      const double qzx = (spectra.at(b, z, x) * std::conj(u)).real(), qzy = (spectra.at(b, z, y) * std::conj(u)).real();
       const double horizontal = gxx + gyy;
       const double expected = std::norm(cx) / std::norm(hz) * gzz;
       m.check_factor = std::sqrt(horizontal / expected);

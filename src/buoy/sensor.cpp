@@ -106,15 +106,11 @@ void validate(const Channel& c, const Environment& env) {
   }
 }
 
-std::complex<double> transfer(const Channel& c, const Environment& env, double omega, double k, double theta) {
-  const double cs[] = {std::cos(theta)}, sn[] = {std::sin(theta)};
-  complex value[1];
-  transfer_at_directions(c, env, omega, k, cs, sn, value);
-  return value[0];
-}
+namespace sensor {
 
-std::optional<TransferBasis> transfer_basis(const Channel& c, const Environment& env, double omega, double k) {
-  if (c.x != 0.0 || c.y != 0.0) return std::nullopt;  // the phase e^{i k (x cos + y sin)} is not of first order
+// H = a + b cos theta + s sin theta of a channel at the reference point (its x and y ignored); none for the
+// curvatures (second order in cos, sin).
+std::optional<TransferBasis> basis_at_reference(const Channel& c, const Environment& env, double omega, double k) {
   const double h = env.depth, rho_g = env.rho * env.g;
   const complex zero(0.0, 0.0);
   auto constant = [&](complex a) { return TransferBasis{a, zero, zero}; };
@@ -136,6 +132,23 @@ std::optional<TransferBasis> transfer_basis(const Channel& c, const Environment&
   }
 }
 
+}  // namespace sensor
+
+std::complex<double> transfer(const Channel& c, const Environment& env, double omega, double k, double theta) {
+  if (c.x == 0.0 && c.y == 0.0)
+    if (const auto basis = sensor::basis_at_reference(c, env, omega, k))  // the usual sensor: no array of one
+      return theta == 0.0 ? basis->a + basis->b : basis->a + basis->b * std::cos(theta) + basis->s * std::sin(theta);
+  const double cs[] = {std::cos(theta)}, sn[] = {std::sin(theta)};
+  complex value[1];
+  transfer_at_directions(c, env, omega, k, cs, sn, value);
+  return value[0];
+}
+
+std::optional<TransferBasis> transfer_basis(const Channel& c, const Environment& env, double omega, double k) {
+  if (c.x != 0.0 || c.y != 0.0) return std::nullopt;  // the phase e^{i k (x cos + y sin)} is not of first order
+  return sensor::basis_at_reference(c, env, omega, k);
+}
+
 void transfer_at_directions(const Channel& c, const Environment& env, double omega, double k,
                             std::span<const double> cos_theta, std::span<const double> sin_theta,
                             std::span<std::complex<double>> out) {
@@ -143,9 +156,7 @@ void transfer_at_directions(const Channel& c, const Environment& env, double ome
   check::same_size(out.size(), cos_theta.size(), "transfer values", "directions");
   const std::size_t n = cos_theta.size();
   // The kind's factors (and its depth factor) once for all directions, from the channel at the reference point.
-  Channel at_reference = c;
-  at_reference.x = at_reference.y = 0.0;
-  if (const auto basis = transfer_basis(at_reference, env, omega, k)) {
+  if (const auto basis = sensor::basis_at_reference(c, env, omega, k)) {
     const auto [a, b, s] = *basis;
     for (std::size_t q = 0; q < n; ++q) out[q] = a + b * cos_theta[q] + s * sin_theta[q];
   } else {

@@ -1,7 +1,9 @@
 #include "nami/core/check.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace nami::check {
@@ -82,9 +84,18 @@ void not_empty(std::size_t size, std::string_view name) {
 }
 
 void all_finite(std::span<const double> values, std::string_view name, std::string_view unit) {
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]))
-      fail(std::string(name) + "[" + std::to_string(i) + "]", unit, "finite", values[i]);
+  // Blocks of 64 without an exit (a loop the compiler vectorises; a record is checked several times per analysis);
+  // the first non-finite value is looked for only in a block that has one. |NaN| <= max is false.
+  constexpr std::size_t block = 64;
+  for (std::size_t start = 0; start < values.size(); start += block) {
+    const std::size_t end = std::min(values.size(), start + block);
+    bool finite = true;
+    for (std::size_t i = start; i < end; ++i) finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
+    if (finite) continue;
+    for (std::size_t i = start; i < end; ++i)
+      if (!std::isfinite(values[i]))
+        fail(std::string(name) + "[" + std::to_string(i) + "]", unit, "finite", values[i]);
+  }
 }
 
 void all_non_negative(std::span<const double> values, std::string_view name,

@@ -14,14 +14,14 @@ namespace nami {
 
 namespace selection {
 
-// A histogram between the minimum and the maximum finds the bin holding rank k (the bin index is monotone in
-// the value, so every lower bin holds only smaller values and every higher bin only larger ones), then only
-// that bin's few values are selected among. The bins are stored and counted in four interleaved histograms,
-// since neighbouring samples of a smooth record fall in the same bin and one counter would make each
-// increment wait for the previous one.
+// A histogram of `bins` bins between lo and hi (every value in [lo, hi]) finds the bin holding rank k (the bin
+// index is monotone in the value, so every lower bin holds only smaller values and every higher bin only larger
+// ones), then only that bin's few values are selected among. The bins are counted in four interleaved histograms,
+// since neighbouring samples of a smooth record fall in the same bin and one counter would make each increment
+// wait for the previous one.
+template <std::size_t bins>
 double by_histogram(std::span<const double> values, std::size_t k, double lo, double hi) {
   const std::size_t n = values.size();
-  constexpr std::size_t bins = 1024;
   const double scale = static_cast<double>(bins) / (hi - lo);
   std::vector<std::uint16_t> bin_of(n);
   std::array<std::array<std::uint32_t, bins>, 4> counts{};
@@ -44,20 +44,21 @@ double by_histogram(std::span<const double> values, std::size_t k, double lo, do
 
 }  // namespace selection
 
-// Floyd & Rivest (1975): order statistics of a sample of 128 values bracket rank k; one pass, free of branches
-// on the data, counts the values below the bracket and gathers those inside it (a few per cent), among which
-// the k-th is selected. When the bracket misses rank k (a sample that misrepresents the data) the histogram
-// selection above decides. Either way the result is the exact k-th smallest. In bench_buoy's MLM analysis (12
-// medians of 2,304 values) this costs 0.83 of the histogram alone and 0.3 of std::nth_element on a copy, whose
-// partitions of a record's values mispredict (measured 2026-12-17).
+// Floyd & Rivest (1975): order statistics of a sample of 64 values bracket rank k; one pass, free of branches
+// on the data, counts the values below the bracket and gathers those inside it (a quarter of them), and a
+// 64-bin histogram of the bracket finds the few among which the k-th is selected. When the bracket misses rank k
+// (a sample that misrepresents the data, 4 % of a record's medians) the histogram selection of the whole range
+// decides. Either way the result is the exact k-th smallest. For the medians of 2,304-sample records this takes
+// 0.65 of a 128-value sample with std::nth_element on the bracket, 0.3 of std::nth_element on a copy (whose
+// partitions of a record's values mispredict), measured 2026-12-17.
 double kth_smallest(std::span<const double> values, std::size_t k) {
   using namespace selection;
   if (values.empty()) throw InvalidArgument("kth_smallest: values must not be empty");
   const std::size_t n = values.size();
   if (k >= n) check::fail("k", "-", "< the number of values " + std::to_string(n), static_cast<double>(k));
   auto is_finite = [](double x) { return std::abs(x) <= std::numeric_limits<double>::max(); };
-  constexpr std::size_t sample_size = 128, margin = 8;
-  if (n >= 8 * sample_size) {
+  constexpr std::size_t sample_size = 64, margin = 8;
+  if (n >= 16 * sample_size) {
     std::array<double, sample_size> sample;
     bool finite = true;
     for (std::size_t j = 0; j < sample_size; ++j) {
@@ -68,12 +69,14 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
     const std::size_t rank = k * sample_size / n;
     const double inf = std::numeric_limits<double>::infinity();
     double lower = -inf, upper = inf;
+    auto* rest = sample.begin();  // after selecting the lower bound, the upper one lies among the larger values
     if (rank >= margin) {
-      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank - margin), sample.end());
-      lower = sample[rank - margin];
+      rest = sample.begin() + static_cast<std::ptrdiff_t>(rank - margin);
+      std::nth_element(sample.begin(), rest, sample.end());
+      lower = *rest;
     }
     if (rank + margin < sample_size) {
-      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank + margin), sample.end());
+      std::nth_element(rest, sample.begin() + static_cast<std::ptrdiff_t>(rank + margin), sample.end());
       upper = sample[rank + margin];
     }
     const std::unique_ptr<double[]> inside(new double[n]);  // uninitialised: only the gathered values are read
@@ -86,6 +89,8 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
     }
     if (!finite) check::all_finite(values, "values", "-");  // names the first non-finite value
     if (k >= below && k < below + count) {
+      const std::span<const double> bracket(inside.get(), count);
+      if (lower > -inf && upper < inf && upper > lower) return by_histogram<64>(bracket, k - below, lower, upper);
       double* const kth = inside.get() + (k - below);
       std::nth_element(inside.get(), kth, inside.get() + count);
       return *kth;
@@ -113,7 +118,7 @@ double kth_smallest(std::span<const double> values, std::size_t k) {
   const double lo = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
   const double hi = std::max(std::max(high[0], high[1]), std::max(high[2], high[3]));
   if (!(hi > lo)) return lo;
-  return by_histogram(values, k, lo, hi);
+  return by_histogram<1024>(values, k, lo, hi);
 }
 
 double upper_median(std::span<const double> values) {

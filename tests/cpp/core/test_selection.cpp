@@ -31,7 +31,10 @@ std::vector<std::vector<double>> cases() {
   out.push_back(outlier);
   std::vector<double> misleading(3000);
   for (double& v : misleading) v = normal(rng);
-  for (std::size_t j = 0; j < 128; ++j) misleading[(2 * j + 1) * misleading.size() / 256] = 1e6 + static_cast<double>(j);
+  // Huge values at the positions of kth_smallest's systematic sample (64 values; 128 before): the bracket the
+  // sample gives misses every rank, and the whole-range histogram must decide.
+  for (std::size_t j = 0; j < 64; ++j) misleading[(2 * j + 1) * misleading.size() / 128] = 1e6 + static_cast<double>(j);
+  for (std::size_t j = 0; j < 128; ++j) misleading[(2 * j + 1) * misleading.size() / 256] = 2e6 + static_cast<double>(j);
   out.push_back(misleading);
   out.push_back(std::vector<double>(100, 3.5));
   out.push_back({2.0, -1.0});
