@@ -22,6 +22,7 @@
 #include "nami/io/bem_results.hpp"
 #include "nami/io/wamit.hpp"
 #include "nami/workflow/case_file.hpp"
+#include "nami/workflow/hydrodynamics_provider.hpp"
 #include "output.hpp"
 
 namespace nami::cli {
@@ -127,22 +128,10 @@ int run_bem(const BemOptions& o) {
     const workflow::Case c = workflow::read_case_file(o.case_file);
     env = c.environment;
     const auto report = hydro::hydrostatic_report(c.structure, env, c.weight_tolerance);
-    double extent = 0.0;
-    for (const auto& b : c.structure.body.boxes) extent = std::max({extent, b.length, b.width});
-    for (const auto& cy : c.structure.body.cylinders) extent = std::max(extent, cy.diameter);
-    const double size = o.panel_size > 0 ? o.panel_size : extent / 20.0;
-    mesh = bem::mesh_body(c.structure.body, report.draft, {size});
+    mesh = workflow::case_mesh(c, o.panel_size);  // the main job's mesh and mass properties
     source = c.name + " at draft " + check::format_number(report.draft) + " m";
-    // Mass properties of the case's weights; the yaw inertia is taken as I_xx + I_yy (a flat body's), an
-    // assumption stated in the output's attributes.
-    bem::RigidBody body;
-    const auto& s = report.stability;
-    body.mass = s.mass;
-    body.centre_of_gravity = {s.xg, s.yg, s.kg - report.draft};
-    if (s.inertia_roll && s.inertia_pitch) {
-      body.inertia.diagonal() << *s.inertia_roll, *s.inertia_pitch, *s.inertia_roll + *s.inertia_pitch;
-      rigid = body;
-    }
+    // The yaw inertia is taken as I_xx + I_yy (a flat body's), an assumption stated in the output's attributes.
+    rigid = workflow::case_rigid_body_if_known(c);
   } else if (!o.mesh_file.empty()) {
     mesh = bem::read_mesh(o.mesh_file);
     source = o.mesh_file;

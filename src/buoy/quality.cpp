@@ -137,16 +137,21 @@ QualityReport quality_check(const Record& record, const QualityOptions& o, std::
                                                 : std::pair{-std::numeric_limits<double>::infinity(),
                                                             std::numeric_limits<double>::infinity()};
     const double spike_limit = sigma > 0.0 ? o.spike_threshold * sigma : std::numeric_limits<double>::infinity();
-    // A NaN compares false: no spike, out of range, flat run or difference is counted from a missing sample.
-    std::size_t spikes = 0;
-    for (double v : *x) spikes += static_cast<std::size_t>(std::abs(v - centre) > spike_limit);
+    // A NaN compares false: no spike, out of range, flat run or difference is counted from a missing sample. The
+    // range test is of the despiked samples: a spike is not also out of range.
+    std::size_t spikes = 0, out_of_range = 0;
+    for (double v : *x) {
+      const bool spike = std::abs(v - centre) > spike_limit;
+      spikes += static_cast<std::size_t>(spike);
+      out_of_range += static_cast<std::size_t>(!spike && ((v < lo) | (v > hi)));
+    }
     if (spikes > 0)
       for (double& v : repair())
         if (std::abs(v - centre) > spike_limit) v = std::nan("");
     // Flat lines (identical consecutive finite samples), the range and the first differences of the despiked
     // samples; without missing samples or spikes every sample is finite and the loops need no test per sample.
     const std::vector<double>& y = *x;
-    std::size_t out_of_range = 0, flat = 1, longest_flat = 1;
+    std::size_t flat = 1, longest_flat = 1;
     differences.clear();
     if (missing == 0 && spikes == 0) {
       differences.resize(n - 1);
@@ -162,7 +167,6 @@ QualityReport quality_check(const Record& record, const QualityOptions& o, std::
         if (std::isfinite(y[i]) && std::isfinite(y[i - 1])) differences.push_back(y[i] - y[i - 1]);
       }
     }
-    for (double v : y) out_of_range += static_cast<std::size_t>(v < lo) | static_cast<std::size_t>(v > hi);
     const double spike_fraction = static_cast<double>(spikes) / static_cast<double>(n);
     add(name, "spikes", spike_fraction <= o.max_spike_fraction, spikes,
         num(spikes) + " samples beyond " + num(o.spike_threshold) + " robust sigmas (" + pct(spike_fraction) + ", limit " +

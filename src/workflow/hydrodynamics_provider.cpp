@@ -210,31 +210,35 @@ HydrodynamicsProviderPtr make_hydrodynamics_provider(std::string_view method) {
   throw InvalidArgument("hydrodynamics.method [-] must be bem, strip, import or wamit, got " + std::string(method));
 }
 
-bem::Mesh case_mesh(const Case& c) {
+bem::Mesh case_mesh(const Case& c, double panel_size) {
   const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
   double extent = 0.0;
   for (const auto& b : c.structure.body.boxes) extent = std::max({extent, b.length, b.width});
   for (const auto& cy : c.structure.body.cylinders) extent = std::max(extent, cy.diameter);
-  const double size = c.hydrodynamics.panel_size > 0 ? c.hydrodynamics.panel_size : extent / 20.0;
+  const double size = panel_size > 0 ? panel_size : c.hydrodynamics.panel_size > 0 ? c.hydrodynamics.panel_size : extent / 20.0;
   bem::Mesh mesh = bem::mesh_body(c.structure.body, report.draft, {size});
   mesh.name = c.name;
   return mesh;
 }
 
-bem::RigidBody case_rigid_body(const Case& c) {
+std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c) {
   const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
   const auto& s = report.stability;
   const auto roll = c.structure.inertia_roll ? c.structure.inertia_roll : s.inertia_roll;
   const auto pitch = c.structure.inertia_pitch ? c.structure.inertia_pitch : s.inertia_pitch;
-  if (!roll || !pitch)
-    throw InvalidArgument("structure.weight: the 3-D hydrodynamics need the roll and pitch inertia (radius_of_gyration_x_m and "
-                          "radius_of_gyration_y_m of every weight, or the structure's inertia)");
+  if (!roll || !pitch) return std::nullopt;
   bem::RigidBody body;
   body.mass = s.mass;
   body.centre_of_gravity = {s.xg, s.yg, s.kg - report.draft};
   body.inertia.diagonal() << *roll, *pitch, *roll + *pitch;
   if (c.mooring) body.mooring_stiffness(0, 0) = body.mooring_stiffness(1, 1) = c.mooring->stiffness;
   return body;
+}
+
+bem::RigidBody case_rigid_body(const Case& c) {
+  if (auto body = case_rigid_body_if_known(c)) return *body;
+  throw InvalidArgument("structure.weight: the 3-D hydrodynamics need the roll and pitch inertia (radius_of_gyration_x_m and "
+                        "radius_of_gyration_y_m of every weight, or the structure's inertia)");
 }
 
 HydrodynamicTables tables_from_coefficients(const Case& c, bem::BemResults results, const bem::Mesh& mesh, std::string provider,

@@ -20,6 +20,8 @@
 // Time convention Re{X e^{-i omega t}}.
 #pragma once
 
+#include <optional>
+
 #include <memory>
 #include <string>
 #include <string_view>
@@ -58,12 +60,15 @@ double wave_direction(double relative_heading);
 
 /// The case's body as a panel mesh at its draft (mesh frame), panels of hydrodynamics.panel_size [m]
 /// (0: the largest box or cylinder extent / 20), the same mesh as `nami hydro bem --case`.
-bem::Mesh case_mesh(const Case& c);
+/// panel_size [m] > 0 overrides the case's (the CLI's --panel-size).
+bem::Mesh case_mesh(const Case& c, double panel_size = 0.0);
 /// The case's mass properties in the mesh frame: mass, centre of gravity, inertia about G with the roll and
 /// pitch inertia of the hydrostatics and yaw taken as their sum (a flat body's, stated in the outputs), the
 /// mooring stiffness in surge and sway when the case has one. Throws InvalidArgument when the hydrostatics
 /// give no inertia (no radii of gyration).
 bem::RigidBody case_rigid_body(const Case& c);
+/// The same, or nothing when the hydrostatics give no inertia (`nami hydro bem --case` then writes no RAOs).
+std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c);
 
 /// The 3-D providers' common step: RAOs of the freely floating body (mass about the results' rotation centre,
 /// restoring from `mesh`'s hydrostatics) and the far-field drift where the results have Kochin functions,
