@@ -57,9 +57,13 @@ struct CircleNodes {
 };
 
 // A horizontal rectangle [xa, xb] x [ya, yb] at height z with normal +z (up) or -z, footprints removed.
+// `plane_x` (`plane_y`): the body is symmetric about x = 0 (y = 0), and a face across the plane gets a node line on
+// it (body_mesh::mirror_planes).
 void add_horizontal_face(std::vector<Panel>& out, std::vector<CircleNodes>& circles, double xa, double xb, double ya,
-                         double yb, double z, bool up, std::vector<Footprint> footprints, double h) {
+                         double yb, double z, bool up, std::vector<Footprint> footprints, double h, bool plane_x, bool plane_y) {
   std::vector<double> bx{xa, xb}, by{ya, yb};
+  if (plane_x && xa < 0 && xb > 0) bx.push_back(0.0);
+  if (plane_y && ya < 0 && yb > 0) by.push_back(0.0);
   for (auto& f : footprints) {
     if (f.circle) {
       // The frame: as large as 1.2 R, within the face and half way to the other footprints.
@@ -191,6 +195,57 @@ bool on_or_inside_cylinder(const hydro::VerticalCylinder& c, const Vec& p, doubl
 
 }  // namespace
 
+namespace body_mesh {
+
+// The planes x = 0 and y = 0 about which the body's description is symmetric: every box and cylinder has one of
+// the same size at its mirrored position (itself, when centred on the plane). The mesh must then be symmetric
+// too, panel by panel (symmetry.hpp: no panel straddling the plane, its own image), at every panel size: an odd
+// count of cells across a face or side centred on the plane would put one panel on it, so faces and sides that
+// cross a plane get a node line on it (issue 10: at 7.5 m the pontoon's 260 m took 35 cells and the x = 0
+// plane was lost; at 5.3 m its 130 m took 25 and the y = 0 plane).
+struct MirrorPlanes {
+  bool x = false, y = false;
+};
+
+MirrorPlanes mirror_planes(const hydro::Body& body) {
+  auto mirrored = [&](double sx, double sy) {
+    const bool boxes = std::all_of(body.boxes.begin(), body.boxes.end(), [&](const hydro::Box& b) {
+      return std::any_of(body.boxes.begin(), body.boxes.end(), [&](const hydro::Box& o) {
+        return touches(o.x, sx * b.x) && touches(o.y, sy * b.y) && touches(o.z_bottom, b.z_bottom) && touches(o.length, b.length) &&
+               touches(o.width, b.width) && touches(o.height, b.height);
+      });
+    });
+    return boxes && std::all_of(body.cylinders.begin(), body.cylinders.end(), [&](const hydro::VerticalCylinder& c) {
+             return std::any_of(body.cylinders.begin(), body.cylinders.end(), [&](const hydro::VerticalCylinder& o) {
+               return touches(o.x, sx * c.x) && touches(o.y, sy * c.y) && touches(o.z_bottom, c.z_bottom) &&
+                      touches(o.diameter, c.diameter) && touches(o.height, c.height);
+             });
+           });
+  };
+  return {mirrored(-1, 1), mirrored(1, -1)};
+}
+
+// The vertical side of a box above its bottom edge a -> b (along x or y, at z0) up to z1, normals along
+// (b - a) x z, cut in two at x = 0 (y = 0) when that is a mirror plane and the edge crosses it.
+void add_box_side(std::vector<Panel>& out, const Vec& a, const Vec& b, double z1, double h, MirrorPlanes planes) {
+  const Vec up{0, 0, z1 - a.z()};
+  const int nz = divisions(up.z(), h);
+  const bool across_x = planes.x && a.x() * b.x() < 0, across_y = planes.y && a.y() * b.y() < 0;
+  std::vector<Vec> corners{a};
+  if (across_x || across_y) {
+    Vec cut = a;  // the edge is along x or y, so the crossing is a with that coordinate 0
+    (across_x ? cut.x() : cut.y()) = 0.0;
+    corners.push_back(cut);
+  }
+  corners.push_back(b);
+  for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+    const Vec along = corners[k + 1] - corners[k];
+    add_grid(out, corners[k], along, up, divisions(along.norm(), h), nz);
+  }
+}
+
+}  // namespace body_mesh
+
 Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options) {
   check::positive(options.panel_size, "panel_size", "m");
   check::integer_in_range(options.min_circle_panels, 8, 100000, "min_circle_panels");
@@ -198,7 +253,9 @@ Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options
   check::finite(draft, "draft", "m");
   if (!(draft > body.lowest_point()))
     check::fail("draft", "m", detail::format("> the body's lowest point {:g}", body.lowest_point()), draft);
+  using namespace body_mesh;
   const double h = options.panel_size;
+  const MirrorPlanes planes = mirror_planes(body);
   Mesh mesh;
   mesh.name = "body";
   auto& out = mesh.panels;
@@ -229,15 +286,14 @@ Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options
     const double z0 = b.z_bottom - draft, z1 = std::min(top, draft) - draft;
     const double xa = b.x - 0.5 * b.length, xb = b.x + 0.5 * b.length, ya = b.y - 0.5 * b.width, yb = b.y + 0.5 * b.width;
     std::vector<CircleNodes> circles;
-    add_horizontal_face(out, circles, xa, xb, ya, yb, z0, false, footprints_at(b.z_bottom, false, i), h);
-    if (top < draft) add_horizontal_face(out, circles, xa, xb, ya, yb, z1, true, footprints_at(top, true, i), h);
+    add_horizontal_face(out, circles, xa, xb, ya, yb, z0, false, footprints_at(b.z_bottom, false, i), h, planes.x, planes.y);
+    if (top < draft) add_horizontal_face(out, circles, xa, xb, ya, yb, z1, true, footprints_at(top, true, i), h, planes.x, planes.y);
     for (auto& c : circles) cylinder_angles[c.cylinder] = std::move(c.angles);
-    const int nz = divisions(z1 - z0, h), nx = divisions(b.length, h), ny = divisions(b.width, h);
     std::vector<Panel> sides;
-    add_grid(sides, {xb, ya, z0}, {0, b.width, 0}, {0, 0, z1 - z0}, ny, nz);
-    add_grid(sides, {xa, yb, z0}, {0, -b.width, 0}, {0, 0, z1 - z0}, ny, nz);
-    add_grid(sides, {xb, yb, z0}, {-b.length, 0, 0}, {0, 0, z1 - z0}, nx, nz);
-    add_grid(sides, {xa, ya, z0}, {b.length, 0, 0}, {0, 0, z1 - z0}, nx, nz);
+    add_box_side(sides, {xb, ya, z0}, {xb, yb, z0}, z1, h, planes);
+    add_box_side(sides, {xa, yb, z0}, {xa, ya, z0}, z1, h, planes);
+    add_box_side(sides, {xb, yb, z0}, {xa, yb, z0}, z1, h, planes);
+    add_box_side(sides, {xa, ya, z0}, {xb, ya, z0}, z1, h, planes);
     // Side panels against another primitive's face are not wetted.
     for (const auto& p : sides) {
       Vec c = panel_geometry(p).centroid;

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <string>
 
 #include "nami/bem/body_mesh.hpp"
 #include "nami/bem/mesh.hpp"
 #include "nami/bem/mesh_io.hpp"
+#include "nami/bem/symmetry.hpp"
 #include "nami/core/error.hpp"
 #include "nami_testing.hpp"
 
@@ -86,6 +88,39 @@ TEST(BodyMesh, SemisubColumnsCutOutOfThePontoonTop) {
   double polygon_area = 0.0;  // the columns' polygon area from the mesh's waterplane
   polygon_area = h.waterplane_area;
   EXPECT_TRUE(near_relative(columns, polygon_area * (draft - 15.0), 1e-10));
+}
+
+// A body described symmetrically about x = 0 and y = 0 is meshed symmetrically, panel by panel, at every panel
+// size (issue 10): find_symmetry (symmetry.hpp) must find both planes, every panel in an orbit of four. The old
+// mesher divided a face or side crossing a plane into equal cells whatever their count, so an odd count put a
+// panel astride the plane (its own image) and lost that plane: the semi-submersible lost x = 0 at 7.5, 8 and
+// 9 m (260 m in 35, 35, 29 cells) and y = 0 at 5.3 and 26 m (130 m in 25 and 5), a lone 13 x 7 m box at 1 m
+// both. A description without a plane (one column removed) gives a mesh without it.
+TEST(BodyMesh, SymmetricBodiesGiveSymmetricMeshesAtEveryPanelSize) {
+  auto expect_planes = [](const Mesh& mesh, bool x, bool y, const std::string& what) {
+    check_mesh(mesh);
+    const auto s = find_symmetry(mesh.panels);
+    EXPECT_EQ(s.x_plane, x) << what;
+    EXPECT_EQ(s.y_plane, y) << what;
+    EXPECT_EQ(s.orbits.size() * s.group_size(), mesh.size()) << what;
+    const auto lid = lid_panels(mesh, 0.7 * mesh.max_panel_radius(), -0.01);
+    const auto both = find_symmetry(mesh.panels, lid);
+    EXPECT_EQ(both.x_plane, x) << what << " with its lid";
+    EXPECT_EQ(both.y_plane, y) << what << " with its lid";
+  };
+  const auto body = semisub();
+  for (double size : {26.0, 11.0, 9.0, 8.0, 7.5, 5.3}) expect_planes(mesh_body(body, 44.7, {size}), true, true, "semisub " + std::to_string(size));
+  expect_planes(mesh_shape("box:13,7,2", 1.0), true, true, "box 13 x 7 at 1 m");
+  hydro::Body column_on_box;  // a column standing on the middle of a pontoon whose sides take odd counts
+  column_on_box.boxes.push_back({"pontoon", 0, 0, 0, 9, 5, 1});
+  column_on_box.cylinders.push_back({"column", 0, 0, 1, 3, 4});
+  expect_planes(mesh_body(column_on_box, 2.5, {1.0}), true, true, "column on a 9 x 5 m box at 1 m");
+  auto seven = body;
+  seven.cylinders.erase(seven.cylinders.begin());  // column 1 at (97.5, 32.5) gone: no plane left
+  expect_planes(mesh_body(seven, 44.7, {7.5}), false, false, "semisub without column 1");
+  auto shifted = column_on_box;
+  shifted.cylinders[0].x = 0.5;  // off x = 0: y = 0 stays
+  expect_planes(mesh_body(shifted, 2.5, {1.0}), false, true, "column off centre");
 }
 
 TEST(BodyMesh, HemisphereAndSphereConvergeToTheirVolumes) {

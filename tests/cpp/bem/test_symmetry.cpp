@@ -118,8 +118,12 @@ TEST(Symmetry, HalfMeshFromGdfIsFoundAgain) {
 
 TEST(Symmetry, BoxDeepWaterEqualsWholeMesh) {
   const Environment deep{9.81, 1025.0, inf};
-  // 5 panels along x (one straddles x = 0: that plane is not used), 4 along y.
-  expect_same_results(mesh_shape("box:3,2,1", 0.6), deep, LidMode::on, false, true);
+  // Moved 0.3 m along x: the plane x = 0 is lost, y = 0 kept (the mesher itself now keeps both planes at any
+  // panel size, test_mesh.cpp).
+  auto moved = mesh_shape("box:3,2,1", 0.6);
+  for (auto& p : moved.panels)
+    for (auto& v : p.vertices) v.x() += 0.3;
+  expect_same_results(moved, deep, LidMode::on, false, true);
   expect_same_results(mesh_shape("box:3,2,1", 0.5), deep, LidMode::off, true, true);
 }
 
