@@ -94,8 +94,8 @@ TEST(BodyMesh, SemisubColumnsCutOutOfThePontoonTop) {
 // size (issue 10): find_symmetry (symmetry.hpp) must find both planes, every panel in an orbit of four. The old
 // mesher divided a face or side crossing a plane into equal cells whatever their count, so an odd count put a
 // panel astride the plane (its own image) and lost that plane: the semi-submersible lost x = 0 at 7.5, 8 and
-// 9 m (260 m in 35, 35, 29 cells) and y = 0 at 5.3 and 26 m (130 m in 25 and 5), a lone 13 x 7 m box at 1 m
-// both. A description without a plane (one column removed) gives a mesh without it.
+// 9 m (260 m in 35, 33, 29 cells) and y = 0 at 5.3, 8, 9 and 26 m (130 m in 25, 17, 15, 5), a lone 13 x 7 m box
+// at 1 m both. A description without a plane (one column removed) gives a mesh without it.
 TEST(BodyMesh, SymmetricBodiesGiveSymmetricMeshesAtEveryPanelSize) {
   auto expect_planes = [](const Mesh& mesh, bool x, bool y, const std::string& what) {
     check_mesh(mesh);
