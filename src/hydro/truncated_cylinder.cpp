@@ -8,15 +8,16 @@
 #include <numbers>
 #include <string>
 
+#include "hydro/detail/edge_basis.hpp"
+#include "hydro/detail/polynomial.hpp"
 #include "nami/core/check.hpp"
+#include "nami/core/complex.hpp"
+#include "nami/core/constants.hpp"
 #include "nami/core/error.hpp"
 #include "nami/waves/dispersion.hpp"
-#include "nami/core/constants.hpp"
-#include "nami/core/complex.hpp"
 
 namespace nami::hydro {
-namespace {
-
+namespace truncated_cylinder {
 
 // Asymptotic series of the scaled modified Bessel functions for large x (Abramowitz & Stegun 9.7.1-2):
 // e^{-x} I_nu(x) ~ (2 pi x)^{-1/2} sum_k (-1)^k a_k / x^k, e^{x} K_nu(x) ~ (pi / 2x)^{1/2} sum_k a_k / x^k,
@@ -203,41 +204,222 @@ Complex side_integral(const Order& o, const Load& load, const Solution& s, const
   return sum;
 }
 
-}  // namespace
 
-bool CylinderSolverOptions::IsValid(std::string* why) const {
-  if (modes < 1 || modes > 400) {
-    if (why) *why = "modes [-] must be in [1, 400], got " + std::to_string(modes);
-    return false;
+// ---- Galerkin matching with edge functions (theory note, section 6) ----
+// The unknown is the radial velocity on the aperture r = a, 0 < Y < c, written as
+//   u(Y) = V(Y) + sum_p alpha_p W_p(Y/c),  W_p(t) = (1 - t^2)^(-1/3) C_2p^(1/6)(t),
+// V the smooth extension under the corner of the side velocity; the weight carries the rho^(-1/3) velocity at
+// the edge r = a, z = -T (hydro/detail/edge_basis.hpp, the rectangle's basis). Continuity of phi on the aperture
+// tested with W_p gives S alpha = rhs, S_pq = sum_n D_n G_pn G_qn - sum_j E_pj E_qj / (kappa_j N_j): the leading
+// parts of both sums (terms ~ n^(-7/3)) in closed form (gap_model_sum, model_sum), the remainders term by term.
+
+using detail::PiecewisePoly;
+using detail::Poly;
+
+Poly poly(std::initializer_list<double> coefficients) {
+  Poly p;
+  std::size_t k = 0;
+  for (double v : coefficients) p.c[k++] = v;
+  return p;
+}
+
+/// A load of order m: the radial velocity V on r = a (upper: the side c < Y < h; lower: its extension), the
+/// particular solution P (P(a, Y), dP/dr(a, Y) in Y; P(r, c) and dP/dY(r, c) in r) and the incident c_I.
+struct EdgeLoad {
+  PiecewisePoly V;
+  Poly P_side, q, P_bottom, w;
+  Complex incident{};
+};
+
+/// Exterior mode data (j = 0 propagating): R_j'(a)/R_j(a) and N_j = int_0^h Z_j^2 dY.
+Complex exterior_kappa(int m, int j, double kk, double a) {
+  const double x = kk * a;
+  if (j == 0) {
+    const Complex H = hankel1(m, x), dH = m == 0 ? -hankel1(1, x) : hankel1(0, x) - H / x;
+    return kk * dH / H;
   }
-  return true;
+  const double ratio = scaled_bessel_k(m == 0 ? 1 : 0, x) / scaled_bessel_k(m, x);
+  return kk * (m == 0 ? -ratio : -ratio - 1.0 / x);
+}
+double exterior_norm(int j, double kk, double h) {
+  if (j == 0) {
+    const double x = kk * h, sech = 2.0 * std::exp(-x) / (1.0 + std::exp(-2.0 * x));
+    return 0.5 * h * sech * sech + 0.5 * std::tanh(x) / kk;
+  }
+  return 0.5 * h + std::sin(2.0 * kk * h) / (4.0 * kk);
 }
 
-TruncatedCylinderSolver::TruncatedCylinderSolver(const TruncatedCylinder& body, const Environment& environment,
-                                                 const CylinderSolverOptions& options)
-    : body_(body), environment_(environment), options_(options) {
-  environment.validate();
-  if (environment.is_deep())
-    throw InvalidArgument("depth [m] must be finite for the truncated-cylinder solver (it needs the gap under the body), got inf");
-  check::positive(body.radius, "radius", "m");
-  check::positive(body.draft, "draft", "m");
-  if (!(body.draft < environment.depth))
-    check::fail("draft", "m", "< depth = " + check::format_number(environment.depth), body.draft);
-  check::finite(body.reference_z, "reference_z", "m");
-  std::string why;
-  if (!options.IsValid(&why)) throw InvalidArgument(why);
+struct EdgeOrder {
+  int m = 0, P = 0, N = 0, M = 0;
+  double a = 0, h = 0, c = 0;
+  std::vector<double> k;  // k[0] = k0, then the evanescent roots
+  Eigen::VectorXcd X;     // 1/(kappa_j N_j), j = 0..M
+  Eigen::VectorXd D;      // D_n = 1/(c eps_n S_n'(a)), n = 0..N (D_0 = 0 for m = 0: S_0 = 1 carries no flux)
+  Eigen::MatrixXd G;      // (N+1) x P: G_pn = int_0^c W_p cos(lambda_n Y) dY = c F_p(n pi)
+  Eigen::MatrixXd E;      // P x (M+1): E_pj = int_0^c W_p Z_j dY
+  Eigen::MatrixXcd S;
+  Eigen::MatrixXd edge_moments;  // int_0^1 W_p t^(2k) dt
+  double G00 = 0;                // c F_0(0) = int_0^c W_0 dY
+
+  [[nodiscard]] double project(const PiecewisePoly& f, int j) const {  // int_0^h f Z_j dY
+    if (j == 0) return detail::integrate_cosh_normalised(f.lower, k[0], h, 0.0, c) + detail::integrate_cosh_normalised(f.upper, k[0], h, c, h);
+    return detail::integrate_cos(f.lower, k[j], 0.0, c) + detail::integrate_cos(f.upper, k[j], c, h);
+  }
+  [[nodiscard]] Eigen::VectorXd gap_projection(const Poly& f) const {  // int_0^c f cos(lambda_n Y) dY
+    Eigen::VectorXd out(N + 1);
+    for (int n = 0; n <= N; ++n) out(n) = detail::integrate_cos(f, n * pi / c, 0.0, c);
+    return out;
+  }
+  [[nodiscard]] Eigen::VectorXd moments_of(const Poly& f) const {  // int_0^c W_p f dY for an even f
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(P);
+    for (int k2 = 0; k2 <= 4; ++k2)
+      if (f.c[static_cast<std::size_t>(2 * k2)] != 0.0) out += c * f.c[static_cast<std::size_t>(2 * k2)] * std::pow(c, 2 * k2) * edge_moments.col(k2);
+    return out;
+  }
+};
+
+EdgeOrder make_edge_order(int m, double a, double h, double c, double k0, const std::vector<double>& kj, int N, int P) {
+  EdgeOrder o;
+  o.m = m, o.P = P, o.N = N, o.M = static_cast<int>(kj.size()), o.a = a, o.h = h, o.c = c;
+  o.k.push_back(k0);
+  o.k.insert(o.k.end(), kj.begin(), kj.end());
+  const int J = o.M + 1;
+  o.edge_moments = detail::edge_even_moments(P, 4);
+  o.G00 = c * detail::edge_weight_half_integral();
+  o.X.resize(J);
+  o.E.resize(P, J);
+  std::vector<double> F(static_cast<std::size_t>(P)), Fm(static_cast<std::size_t>(P));
+  for (int j = 0; j < J; ++j) o.X(j) = 1.0 / (exterior_kappa(m, j, o.k[j], a) * exterior_norm(j, o.k[j], h));
+  detail::edge_cosh_transform_scaled(k0 * c, P, F.data());
+  const double growth = 2.0 * std::exp(-k0 * (h - c)) / (1.0 + std::exp(-2.0 * k0 * h));  // e^(k0 c)/cosh(k0 h)
+  for (int p = 0; p < P; ++p) o.E(p, 0) = c * F[static_cast<std::size_t>(p)] * growth;
+  const double prefactor = 2.0 * c * c / pi, r = c / h;
+  Eigen::MatrixXd ext = prefactor * detail::model_sum(P, r);  // sum_j>=1 of the model 2/(j pi) c^2 F_p(j pi r) F_q(j pi r)
+  for (int j = 1; j < J; ++j) {
+    detail::edge_cos_transform(o.k[j] * c, P, F.data());
+    detail::edge_cos_transform(j * pi * r, P, Fm.data());
+    Eigen::Map<const Eigen::VectorXd> f(F.data(), P), fm(Fm.data(), P);
+    for (int p = 0; p < P; ++p) o.E(p, j) = c * f(p);
+    ext -= o.X(j).real() * (c * c) * f * f.transpose() + (prefactor / j) * fm * fm.transpose();
+  }
+  // Interior: S_n'(a) = lambda_n rho_n, rho_n = I_m'(x)/I_m(x), x = lambda_n a; D_n = 2/(n pi rho_n).
+  const Eigen::MatrixXd& Fg = detail::gap_cos_transforms(P, N + 1);
+  o.G = c * Fg.topLeftCorner(N + 1, P);
+  o.D.resize(N + 1);
+  o.D(0) = m == 0 ? 0.0 : a / c;
+  Eigen::MatrixXd gap = prefactor * detail::gap_model_sum(P);
+  for (int n = 1; n <= N; ++n) {
+    const double x = n * pi * a / c, rho_n = bessel_i_ratio(m, x) + m / x;
+    o.D(n) = 2.0 / (n * pi * rho_n);
+    gap += (prefactor * (1.0 / rho_n - 1.0) / n) * Fg.row(n).head(P).transpose() * Fg.row(n).head(P);
+  }
+  if (m == 1) gap(0, 0) += o.D(0) * o.G00 * o.G00;
+  o.S = (gap + ext).cast<Complex>();
+  o.S -= o.X(0) * (o.E.col(0) * o.E.col(0).transpose()).cast<Complex>();
+  return o;
 }
 
-CylinderResult TruncatedCylinderSolver::solve(double omega) const {
-  check::positive(omega, "omega", "rad/s");
-  const double a = body_.radius, h = environment_.depth, T = body_.draft, c = h - T, zr = body_.reference_z;
-  const double g = environment_.g, rho = environment_.rho;
-  const double k0 = waves::wavenumber(omega, h, g);
-  if (!(k0 * h <= 300.0))
-    check::fail("omega", "rad/s", "k0 h <= 300 (k0 h = " + check::format_number(k0 * h) + ")", omega);
-  const int N = options_.modes;
-  const int M = static_cast<int>(std::lround(N * h / c));
-  const std::vector<double> kj = waves::evanescent_wavenumbers(omega, h, M, g);
+struct EdgeSolution {
+  Eigen::VectorXcd alpha, ext, gap;  // edge coefficients, A_j, B_n
+};
+
+EdgeSolution solve_edge_load(const EdgeOrder& o, const EdgeLoad& load) {
+  const int J = o.M + 1, P = o.P;
+  const double x = o.k[0] * o.a;
+  const double Jm = std::cyl_bessel_j(o.m, x);
+  const double dJ = o.m == 0 ? -std::cyl_bessel_j(1, x) : std::cyl_bessel_j(0, x) - std::cyl_bessel_j(1, x) / x;
+  const Complex inc_amp = load.incident * Jm, e_inc = load.incident * o.k[0] * dJ * exterior_norm(0, o.k[0], o.h);
+  Eigen::VectorXcd eV(J);
+  for (int j = 0; j < J; ++j) eV(j) = o.project(load.V, j);
+  eV(0) -= e_inc;
+  const Eigen::VectorXd g = o.gap_projection(load.V.lower - load.q);
+  Eigen::VectorXcd rhs = -o.moments_of(load.P_side).cast<Complex>() - (o.G.transpose() * (o.D.array() * g.array()).matrix()).cast<Complex>();
+  rhs += o.E.cast<Complex>() * (o.X.array() * eV.array()).matrix() + inc_amp * o.E.col(0).cast<Complex>();
+  EdgeSolution s;
+  s.alpha = Eigen::VectorXcd::Zero(P);
+  Complex mean{};
+  if (o.m == 0) {
+    // The flux int (u - q) dY = 0 through the aperture fixes alpha_0 (only W_0 has a mean); rows p >= 1 give the
+    // others, row 0 the constant B_0 of the interior.
+    s.alpha(0) = -g(0) / o.G00;
+    if (P > 1) s.alpha.tail(P - 1) = o.S.block(1, 1, P - 1, P - 1).partialPivLu().solve(rhs.tail(P - 1) - o.S.block(1, 0, P - 1, 1) * s.alpha(0));
+    mean = (rhs(0) - (o.S.row(0) * s.alpha)(0)) / o.G00;
+  } else {
+    s.alpha = o.S.partialPivLu().solve(rhs);
+  }
+  const Eigen::MatrixXcd Gc = o.G.cast<Complex>();
+  s.gap = (o.D.array() * (g.cast<Complex>() + Gc * s.alpha).array()).matrix();
+  if (o.m == 0) s.gap(0) = mean;
+  s.ext = (o.X.array() * (eV + o.E.cast<Complex>().transpose() * s.alpha).array()).matrix();
+  if (!s.alpha.allFinite() || !s.ext.allFinite() || !s.gap.allFinite())
+    throw NumericalError("truncated cylinder: the Galerkin matching system is singular (non-finite solution)");
+  return s;
+}
+
+/// int_0^c f phi(a, Y) dY from the interior expansion.
+Complex edge_aperture(const EdgeOrder& o, const EdgeLoad& load, const EdgeSolution& s, const Poly& f) {
+  return (f * load.P_side).integral(0.0, o.c) + (o.gap_projection(f).cast<Complex>().transpose() * s.gap)(0);
+}
+/// int_c^h f phi(a, Y) dY over the side = the full depth (f smoothly extended below the corner) minus the aperture.
+Complex edge_side(const EdgeOrder& o, const EdgeLoad& load, const EdgeSolution& s, const PiecewisePoly& f) {
+  const double x = o.k[0] * o.a;
+  Complex full = load.incident * std::cyl_bessel_j(o.m, x) * o.project(f, 0);
+  for (int j = 0; j <= o.M; ++j) full += s.ext(j) * o.project(f, j);
+  return full - edge_aperture(o, load, s, f.lower);
+}
+/// int_0^a r phi(r, c) w_i(r) dr for the bottom velocity w_i of mode i (particular solution `mode`), by Green's
+/// identity with P_i in the region under the body: int_0^a r P_i w dr - a int_0^c (phi q_i - P_i u) dY.
+Complex edge_bottom(const EdgeOrder& o, const EdgeLoad& load, const EdgeSolution& s, const EdgeLoad& mode) {
+  const Complex direct = (poly({0.0, 1.0}) * mode.P_bottom * load.w).integral(0.0, o.a);
+  const Complex Pu = (mode.P_side * load.V.lower).integral(0.0, o.c) + (o.moments_of(mode.P_side).cast<Complex>().transpose() * s.alpha)(0);
+  return direct - o.a * (edge_aperture(o, load, s, mode.q) - Pu);
+}
+
+void solve_galerkin(const TruncatedCylinder& body, double h, double k0, const std::vector<double>& kj, int N, int P, double g,
+                    double rho, double omega, CylinderResult& r) {
+  const double a = body.radius, T = body.draft, c = h - T, zr = body.reference_z;
+  const EdgeOrder o0 = make_edge_order(0, a, h, c, k0, kj, N, P), o1 = make_edge_order(1, a, h, c, k0, kj, N, P);
+  const PiecewisePoly none{}, one{Poly::constant(1.0), Poly::constant(1.0)};
+  // Pitch: side velocity z - z_r = Y - h - z_r, extended below the corner by the even quartic with the same value,
+  // slope and curvature at Y = c.
+  const PiecewisePoly arm{poly({3.0 * c / 8.0 - h - zr, 0.0, 3.0 / (4.0 * c), 0.0, -1.0 / (8.0 * c * c * c)}), poly({-h - zr, 1.0})};
+  // Particular solutions (section 2): heave P = (Y^2 - r^2/2)/(2c), pitch P = -(r Y^2 - r^3/4)/(2c).
+  const EdgeLoad heave_load{none, poly({-a * a / (4.0 * c), 0.0, 1.0 / (2.0 * c)}), Poly::constant(-a / (2.0 * c)),
+                            poly({c / 2.0, 0.0, -1.0 / (4.0 * c)}), Poly::constant(1.0), {}};
+  const EdgeLoad surge_load{one, {}, {}, {}, {}, {}};
+  const EdgeLoad pitch_load{arm, poly({a * a * a / (8.0 * c), 0.0, -a / (2.0 * c)}), poly({3.0 * a * a / (8.0 * c), 0.0, -1.0 / (2.0 * c)}),
+                            poly({0.0, -c / 2.0, 0.0, 1.0 / (8.0 * c)}), poly({0.0, -1.0}), {}};
+  const Complex A = -I * g / omega;
+  const EdgeLoad diffract0{none, {}, {}, {}, {}, A}, diffract1{none, {}, {}, {}, {}, 2.0 * I * A};
+
+  const EdgeSolution s_heave = solve_edge_load(o0, heave_load), s_surge = solve_edge_load(o1, surge_load);
+  const EdgeSolution s_pitch = solve_edge_load(o1, pitch_load), s_d0 = solve_edge_load(o0, diffract0), s_d1 = solve_edge_load(o1, diffract1);
+  // Body integrals int phi n_i dS (n out of the body): heave -2 pi int r phi dr on the bottom; surge pi a int phi dz on
+  // the side; pitch pi a int (z - z_r) phi dz on the side + pi int r^2 phi dr on the bottom (= -pi int r phi w_5 dr).
+  auto heave_integral = [&](const EdgeLoad& l, const EdgeSolution& s) { return -2.0 * pi * edge_bottom(o0, l, s, heave_load); };
+  auto surge_integral = [&](const EdgeLoad& l, const EdgeSolution& s) { return pi * a * edge_side(o1, l, s, one); };
+  auto pitch_integral = [&](const EdgeLoad& l, const EdgeSolution& s) {
+    return pi * a * edge_side(o1, l, s, arm) - pi * edge_bottom(o1, l, s, pitch_load);
+  };
+  auto store = [&](int i, int j, Complex integral) {
+    r.added_mass[i][j] = -rho * integral.real();
+    r.radiation_damping[i][j] = -rho * omega * integral.imag();
+  };
+  store(heave, heave, heave_integral(heave_load, s_heave));
+  store(surge, surge, surge_integral(surge_load, s_surge));
+  store(pitch, surge, pitch_integral(surge_load, s_surge));
+  store(surge, pitch, surge_integral(pitch_load, s_pitch));
+  store(pitch, pitch, pitch_integral(pitch_load, s_pitch));
+  r.radiated_amplitude = {s_surge.ext(0), s_heave.ext(0), s_pitch.ext(0)};
+  const Complex p = -I * omega * rho;
+  r.excitation = {p * surge_integral(diffract1, s_d1), p * heave_integral(diffract0, s_d0), p * pitch_integral(diffract1, s_d1)};
+  r.exterior_modes = o0.M + 1;
+}
+
+void solve_classical(const TruncatedCylinder& body, double h, double k0, const std::vector<double>& kj, int N, double g,
+                     double rho, double omega, CylinderResult& r) {
+  const double a = body.radius, T = body.draft, c = h - T, zr = body.reference_z;
+  const int M = static_cast<int>(kj.size());
   const Order o0 = make_order(0, a, h, c, k0, kj, N), o1 = make_order(1, a, h, c, k0, kj, N);
   const int J = M + 1;
 
@@ -276,8 +458,6 @@ CylinderResult TruncatedCylinderSolver::solve(double omega) const {
     return pi * a * side_integral(o1, l, s, side_arm) + pi * bottom_integral(o1, l, s);
   };
 
-  CylinderResult r;
-  r.omega = omega, r.wavenumber = k0, r.modes = N, r.exterior_modes = J;
   // F_i = -i omega rho int phi_j n_i dS per unit velocity = (i omega A_ij - B_ij).
   auto store = [&](int i, int j, Complex integral) {
     r.added_mass[i][j] = -rho * integral.real();
@@ -292,18 +472,85 @@ CylinderResult TruncatedCylinderSolver::solve(double omega) const {
 
   const Complex p = -I * omega * rho;  // force = -int p n dS, p = i omega rho phi
   r.excitation = {p * surge_integral(diffract1, s_d1), p * heave_integral(diffract0, s_d0), p * pitch_integral(diffract1, s_d1)};
+}
+
+}  // namespace truncated_cylinder
+
+std::string to_string(CylinderMatching method) { return method == CylinderMatching::galerkin ? "galerkin" : "classical"; }
+
+CylinderMatching cylinder_matching_from_string(const std::string& name) {
+  if (name == "galerkin") return CylinderMatching::galerkin;
+  if (name == "classical") return CylinderMatching::classical;
+  throw InvalidArgument("matching method must be galerkin or classical, got '" + name + "'");
+}
+
+bool CylinderSolverOptions::IsValid(std::string* why) const {
+  const int max_modes = method == CylinderMatching::galerkin ? 4000 : 400;
+  if (modes < 1 || modes > max_modes) {
+    if (why) *why = "modes [-] must be in [1, " + std::to_string(max_modes) + "] (" + to_string(method) + " matching), got " + std::to_string(modes);
+    return false;
+  }
+  if (method == CylinderMatching::galerkin && (edge_functions < 1 || edge_functions > 16)) {
+    if (why) *why = "edge_functions [-] must be in [1, 16], got " + std::to_string(edge_functions);
+    return false;
+  }
+  if (method != CylinderMatching::galerkin && method != CylinderMatching::classical) {
+    if (why) *why = "method must be galerkin or classical";
+    return false;
+  }
+  return true;
+}
+
+TruncatedCylinderSolver::TruncatedCylinderSolver(const TruncatedCylinder& body, const Environment& environment,
+                                                 const CylinderSolverOptions& options)
+    : body_(body), environment_(environment), options_(options) {
+  environment.validate();
+  if (environment.is_deep())
+    throw InvalidArgument("depth [m] must be finite for the truncated-cylinder solver (it needs the gap under the body), got inf");
+  check::positive(body.radius, "radius", "m");
+  check::positive(body.draft, "draft", "m");
+  if (!(body.draft < environment.depth))
+    check::fail("draft", "m", "< depth = " + check::format_number(environment.depth), body.draft);
+  check::finite(body.reference_z, "reference_z", "m");
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidArgument(why);
+}
+
+CylinderResult TruncatedCylinderSolver::solve(double omega) const {
+  using namespace truncated_cylinder;
+  check::positive(omega, "omega", "rad/s");
+  const double a = body_.radius, h = environment_.depth, T = body_.draft, c = h - T, zr = body_.reference_z;
+  const double g = environment_.g, rho = environment_.rho;
+  const double k0 = waves::wavenumber(omega, h, g);
+  if (!(k0 * h <= 300.0))
+    check::fail("omega", "rad/s", "k0 h <= 300 (k0 h = " + check::format_number(k0 * h) + ")", omega);
+  const int N = options_.modes;
+  const int M = static_cast<int>(std::lround(N * h / c));
+  const std::vector<double> kj = waves::evanescent_wavenumbers(omega, h, M, g);
+  CylinderResult r;
+  r.omega = omega, r.wavenumber = k0, r.modes = N, r.exterior_modes = M + 1;
+  const Complex A = -I * g / omega;
+  const Complex p = -I * omega * rho;  // force = -int p n dS, p = i omega rho phi
+  if (options_.method == CylinderMatching::galerkin) {
+    solve_galerkin(body_, h, k0, kj, N, options_.edge_functions, g, rho, omega, r);
+  } else {
+    solve_classical(body_, h, k0, kj, N, g, rho, omega, r);
+  }
   // Froude-Krylov: the incident potential alone on the body, int_0^a r J_0 = a J_1/k0, int_0^a r^2 J_1 = a^2 J_2/k0.
   const double Zc = std::cosh(k0 * c) / std::cosh(k0 * h), J1 = std::cyl_bessel_j(1, k0 * a);
   const Complex c1 = 2.0 * I * A;
-  r.froude_krylov = {p * pi * a * c1 * J1 * side_one(0),
+  const double side_one = detail::integrate_cosh_normalised(Poly::constant(1.0), k0, h, c, h);
+  const double side_arm = detail::integrate_cosh_normalised(poly({-h - zr, 1.0}), k0, h, c, h);
+  r.froude_krylov = {p * pi * a * c1 * J1 * side_one,
                      p * (-2.0 * pi) * A * Zc * a * J1 / k0,
-                     p * (pi * a * c1 * J1 * side_arm(0) + pi * c1 * Zc * a * a * std::cyl_bessel_j(2, k0 * a) / k0)};
+                     p * (pi * a * c1 * J1 * side_arm + pi * c1 * Zc * a * a * std::cyl_bessel_j(2, k0 * a) / k0)};
   for (int i = 0; i < 3; ++i) r.diffraction[i] = r.excitation[i] - r.froude_krylov[i];
   for (const auto& row : r.added_mass)
     for (double v : row)
       if (!std::isfinite(v)) throw NumericalError("truncated cylinder: non-finite added mass at omega = " + check::format_number(omega) + " rad/s");
   return r;
 }
+
 
 std::vector<CylinderResult> TruncatedCylinderSolver::solve(std::span<const double> omega) const {
   std::vector<CylinderResult> out;

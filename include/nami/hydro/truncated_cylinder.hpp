@@ -19,6 +19,7 @@
 #include <array>
 #include <complex>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "nami/core/environment.hpp"
@@ -33,9 +34,26 @@ struct TruncatedCylinder {
   double reference_z = 0.0;  ///< z of the rotation centre [m] (z up, 0 on the still water line)
 };
 
+/// How the two expansions are matched at r = a (docs/theory/truncated_cylinder.md).
+enum class CylinderMatching {
+  /// Galerkin matching in edge functions (1 - t^2)^(-1/3) C_2p^(1/6)(t) for the radial velocity on the gap, which
+  /// carry the rho^(-1/3) singularity at the bottom edge: converges fast in edge_functions and in modes (section 6).
+  galerkin,
+  /// Classical eigenfunction matching (Yeung 1981, Garrett 1971): converges algebraically and not monotonically in modes.
+  classical,
+};
+[[nodiscard]] std::string to_string(CylinderMatching method);
+/// "galerkin" or "classical"; InvalidArgument otherwise.
+[[nodiscard]] CylinderMatching cylinder_matching_from_string(const std::string& name);
+
 struct CylinderSolverOptions {
-  /// Gap modes N under the body (>= 1, <= 400); the exterior uses round(N h / (h - T)) + 1 modes.
+  /// Matching method; galerkin by default.
+  CylinderMatching method = CylinderMatching::galerkin;
+  /// Gap modes N under the body (classical: 1..400; galerkin: 1..4000, the terms of the interior series summed
+  /// term by term beside their closed-form tails); the exterior uses round(N h / (h - T)) + 1 modes.
   int modes = 40;
+  /// Edge functions P of the Galerkin matching (1..16); ignored by the classical matching.
+  int edge_functions = 8;
   /// True when every field is in its domain; otherwise false with the reason in *why.
   [[nodiscard]] bool IsValid(std::string* why) const;
 };
