@@ -26,7 +26,8 @@ struct CylinderOptions {
   std::optional<double> radius, draft, depth;
   std::string omega_grid, freq_grid;
   double g = standard_gravity, rho = sea_water_density, reference_z = 0.0;
-  int modes = 40;
+  int modes = 40, edge_functions = 8;
+  std::string matching = "galerkin";
   std::string format = "text", output;
 };
 
@@ -72,7 +73,9 @@ std::map<std::string, std::string> attributes(const hydro::TruncatedCylinderSolv
           {"g_m_s2", check::format_number(s.environment().g)},
           {"rho_kg_m3", check::format_number(s.environment().rho)},
           {"rotation_center_m", "0, 0, " + check::format_number(s.body().reference_z)},
-          {"modes", std::to_string(s.options().modes)}};
+          {"modes", std::to_string(s.options().modes)},
+          {"matching", hydro::to_string(s.options().method)},
+          {"edge_functions", s.options().method == hydro::CylinderMatching::galerkin ? std::to_string(s.options().edge_functions) : "none"}};
 }
 
 std::string to_json(const hydro::TruncatedCylinderSolver& s, const std::vector<double>& omega, const std::vector<hydro::CylinderResult>& results) {
@@ -124,6 +127,8 @@ int run_cylinder(const CylinderOptions& o) {
     throw InvalidArgument("--format must be text, json, csv or netcdf, got '" + o.format + "'");
   hydro::CylinderSolverOptions options;
   options.modes = o.modes;
+  options.method = hydro::cylinder_matching_from_string(o.matching);
+  options.edge_functions = o.edge_functions;
   const hydro::TruncatedCylinderSolver solver(hydro::TruncatedCylinder{*o.radius, *o.draft, o.reference_z},
                                               Environment{o.g, o.rho, *o.depth}, options);
   const auto results = solver.solve(omega);
@@ -136,9 +141,10 @@ int run_cylinder(const CylinderOptions& o) {
     return 0;
   }
   const bool csv = o.format == "csv";
-  std::string text = fmt::format("# nami hydro cylinder: radius {} m, draft {} m, depth {} m, rotation centre z = {} m, {} gap modes; "
+  std::string text = fmt::format("# nami hydro cylinder: radius {} m, draft {} m, depth {} m, rotation centre z = {} m, {} gap modes, {} matching; "
                                  "units kg, kg m, kg m^2 (A), kg/s ... (B), N/m, N m/m per m of wave amplitude (X, wave direction 0)\n",
-                                 solver.body().radius, solver.body().draft, solver.environment().depth, o.reference_z, o.modes);
+                                 solver.body().radius, solver.body().draft, solver.environment().depth, o.reference_z, o.modes,
+                                 o.matching == "galerkin" ? fmt::format("galerkin ({} edge functions)", o.edge_functions) : o.matching);
   text += csv ? "omega_rad_s,k0_rad_m,A11,A33,A55,A15,A51,B11,B33,B55,B15,B51,X1_abs,X1_phase_deg,X3_abs,X3_phase_deg,X5_abs,X5_phase_deg\n"
               : fmt::format("{:>8} {:>9} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12}\n", "omega", "k0", "A11", "A33", "A55",
                             "A15", "B11", "B33", "B55", "|X1|", "|X3|");
@@ -178,7 +184,14 @@ void add_hydro_cylinder_command(CLI::App& hydro, std::vector<Command>& commands)
   app->add_option("--rho", o->rho, "water density [kg/m^3]")->capture_default_str();
   app->add_option("--reference-z", o->reference_z, "z of the rotation centre on the axis [m] (z up, 0 at the still water line)")
       ->capture_default_str();
-  app->add_option("--modes", o->modes, "gap modes N under the body [-], 1..400 (exterior: round(N h/(h - T)) + 1)")->capture_default_str();
+  app->add_option("--modes", o->modes,
+                  "gap modes N under the body [-]: 1..4000 (galerkin), 1..400 (classical); exterior: round(N h/(h - T)) + 1")
+      ->capture_default_str();
+  app->add_option("--matching", o->matching,
+                  "galerkin (edge functions carrying the rho^(-1/3) velocity at the bottom edge; converges fast) | classical "
+                  "(Yeung 1981 / Garrett 1971 mode matching; slow, not monotone)")
+      ->capture_default_str();
+  app->add_option("--edge-functions", o->edge_functions, "edge functions P of the galerkin matching [-], 1..16")->capture_default_str();
   app->add_option("--format", o->format, "text | json (xarray dict) | csv | netcdf (capytaine layout; needs -o)")->capture_default_str();
   app->add_option("-o,--output", o->output, "write to this file (atomically) instead of stdout");
   commands.push_back({app, [o]() { return run_cylinder(*o); }});

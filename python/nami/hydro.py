@@ -163,7 +163,12 @@ class TruncatedCylinderSolver:
 
     radius a [m] > 0, draft T [m] in (0, depth), depth h [m] (finite), g [m/s^2], rho [kg/m^3],
     reference_z [m]: z of the rotation centre on the axis (z up, 0 at the still water line),
-    modes: gap modes N [-] in [1, 400] (the exterior uses round(N h / (h - T)) + 1).
+    modes: gap modes N [-] (the exterior uses round(N h / (h - T)) + 1), 1..4000 with matching="galerkin",
+    1..400 with matching="classical".
+    matching: "galerkin" (default; the radial velocity under the body's bottom edge in edge functions
+    (1 - t^2)^(-1/3) C_2p^(1/6)(t) that carry its rho^(-1/3) singularity: changes below 2e-4 from N = 40 to 80)
+    or "classical" (Yeung 1981 / Garrett 1971 mode matching, which converges slowly and not monotonically).
+    edge_functions: P [-] in [1, 16], the Galerkin unknowns per angular order (8 by default).
     Dofs Surge, Heave, Pitch; complex amplitudes Re{X exp(-i omega t)} (capytaine); waves towards +x.
     Bad input raises nami.InvalidArgument (a ValueError).
 
@@ -172,8 +177,8 @@ class TruncatedCylinderSolver:
         ds = solver.sweep([0.5, 1.0])   # dict of numpy arrays in capytaine's layout
     """
 
-    def __init__(self, radius, draft, depth, g=None, rho=None, reference_z=0.0, modes=40):
-        kwargs = {"reference_z": reference_z, "modes": modes}
+    def __init__(self, radius, draft, depth, g=None, rho=None, reference_z=0.0, modes=40, matching="galerkin", edge_functions=8):
+        kwargs = {"reference_z": reference_z, "modes": modes, "matching": matching, "edge_functions": edge_functions}
         if g is not None:
             kwargs["g"] = g
         if rho is not None:

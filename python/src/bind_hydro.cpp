@@ -324,14 +324,20 @@ void bind_hydro(nb::module_& m) {
                                       "eigenfunction matching (Yeung 1981 radiation, Garrett 1971 diffraction).")
       .def(
           "__init__",
-          [](TruncatedCylinderSolver* self, double radius, double draft, double depth, double g, double rho, double reference_z, int modes) {
+          [](TruncatedCylinderSolver* self, double radius, double draft, double depth, double g, double rho, double reference_z, int modes,
+             const std::string& matching, int edge_functions) {
             CylinderSolverOptions o;
             o.modes = modes;
+            o.method = cylinder_matching_from_string(matching);
+            o.edge_functions = edge_functions;
             new (self) TruncatedCylinderSolver(TruncatedCylinder{radius, draft, reference_z}, Environment{g, rho, depth}, o);
           },
           "radius"_a, "draft"_a, "depth"_a, "g"_a = standard_gravity, "rho"_a = sea_water_density, "reference_z"_a = 0.0, "modes"_a = 40,
+          "matching"_a = "galerkin", "edge_functions"_a = 8,
           "radius a [m] > 0, draft T [m] in (0, depth), depth h [m] finite, g [m/s^2], rho [kg/m^3], reference_z [m] (z of the "
-          "rotation centre, z up, 0 at the still water line), modes: gap modes N [-] in [1, 400]. Raises nami.InvalidArgument.")
+          "rotation centre, z up, 0 at the still water line), modes: gap modes N [-] (1..4000 galerkin, 1..400 classical), "
+          "matching: 'galerkin' (edge functions, default) or 'classical', edge_functions: P [-] in [1, 16] (galerkin). "
+          "Raises nami.InvalidArgument.")
       .def("solve", [](const TruncatedCylinderSolver& s, double omega) { return s.solve(omega); }, "omega"_a,
            "The solution at omega [rad/s] > 0 (a CylinderResult).")
       .def_prop_ro("radius", [](const TruncatedCylinderSolver& s) { return s.body().radius; }, "a [m]")

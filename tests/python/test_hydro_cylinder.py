@@ -37,6 +37,22 @@ def test_python_sweep_layout():
     assert ds["added_mass"][1, 2, 0] == pytest.approx(r.added_mass[0, 2])
 
 
+def test_python_galerkin_and_classical_matching():
+    # The Galerkin matching (default) is symmetric to rounding and agrees with the classical matching at N = 160 within
+    # the latter's own error (3e-4 of the largest coefficient; docs/verification.md "Issue 10 (cylref)").
+    gal = nami.hydro.TruncatedCylinderSolver(radius=1.0, draft=0.5, depth=2.0, g=G, rho=RHO, modes=40, edge_functions=6).solve(2.0)
+    cla = nami.hydro.TruncatedCylinderSolver(radius=1.0, draft=0.5, depth=2.0, g=G, rho=RHO, modes=160, matching="classical").solve(2.0)
+    a, b = np.asarray(gal.added_mass), np.asarray(gal.radiation_damping)
+    assert a[0, 2] == pytest.approx(a[2, 0], rel=1e-10)
+    np.testing.assert_allclose(a, np.asarray(cla.added_mass), rtol=0, atol=3e-4 * np.abs(a).max())
+    np.testing.assert_allclose(b, np.asarray(cla.radiation_damping), rtol=0, atol=3e-4 * np.abs(b).max())
+    np.testing.assert_allclose(gal.excitation_force, cla.excitation_force, rtol=3e-4)
+    with pytest.raises(ValueError, match="matching"):
+        nami.hydro.TruncatedCylinderSolver(radius=1.0, draft=0.5, depth=2.0, matching="edge")
+    with pytest.raises(ValueError, match="edge_functions"):
+        nami.hydro.TruncatedCylinderSolver(radius=1.0, draft=0.5, depth=2.0, edge_functions=0)
+
+
 def test_python_bad_input():
     with pytest.raises(nami.InvalidArgument, match="draft"):
         nami.hydro.TruncatedCylinderSolver(radius=1.0, draft=3.0, depth=2.0)
