@@ -3,14 +3,14 @@ depth (issue 10, "A truncated vertical cylinder in finite depth against nami's o
 solution ... within 0.5 %"; docs/verification.md "Issue 10: the panel method against the truncated cylinder").
 
 The user path on both sides: nami.hydro.bem(body="cylinder:a,T", panel_size=h, depth=H, symmetry="auto",
-lid=...) and nami.hydro.TruncatedCylinderSolver(a, T, H, modes=N).solve(omega) (Yeung 1981 / Garrett 1971,
-docs/theory/truncated_cylinder.md), both about the waterline centre, waves towards +x. Surge, heave and pitch
+lid=...) and nami.hydro.TruncatedCylinderSolver(a, T, H, modes=N, matching=...).solve(omega) (Galerkin matching in edge
+functions by default, or the classical Yeung 1981 / Garrett 1971 matching; docs/theory/truncated_cylinder.md), both about the waterline centre, waves towards +x. Surge, heave and pitch
 added mass and damping (diagonal and the surge-pitch coupling) and the exciting forces' magnitudes, relative
 errors per mesh, and a first-order Richardson extrapolation in the panel size from the two finest meshes.
 
 Run (after building _core):
   PYTHONPATH=build/python .venv/bin/python bench/bem_cylinder_eigenfunction.py [--panel-sizes 0.2,0.14,0.1,0.07]
-      [--lid auto|on|off] [--modes 80]
+      [--lid auto|on|off] [--modes 160] [--matching galerkin|classical]
 """
 import argparse
 import math
@@ -28,8 +28,8 @@ EF_INDEX = {"Surge": 0, "Heave": 1, "Pitch": 2}
 PAIRS = [("Surge", "Surge"), ("Heave", "Heave"), ("Pitch", "Pitch"), ("Surge", "Pitch")]
 
 
-def reference(modes):
-    solver = hydro.TruncatedCylinderSolver(RADIUS, DRAFT, DEPTH, g=G, rho=RHO, modes=modes)
+def reference(modes, matching="galerkin"):
+    solver = hydro.TruncatedCylinderSolver(RADIUS, DRAFT, DEPTH, g=G, rho=RHO, modes=modes, matching=matching)
     out = {}
     for w in OMEGAS:
         r = solver.solve(w)
@@ -62,21 +62,24 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--panel-sizes", default="0.2,0.14,0.1,0.07")
     p.add_argument("--lid", default="auto")
-    p.add_argument("--modes", type=int, default=80)
+    p.add_argument("--modes", type=int, default=160)
+    p.add_argument("--matching", default="galerkin")
     args = p.parse_args()
     sizes = [float(s) for s in args.panel_sizes.split(",")]
-    ref = reference(args.modes)
-    ref_half = reference(args.modes // 2)
+    ref = reference(args.modes, args.matching)
+    ref_half = reference(args.modes // 2, args.matching)
+    old = reference(80, "classical")  # the reference of the first study (docs/verification.md)
     runs = []
     for h in sizes:
         values, panels, wall, cpu = panel_method(h, args.lid)
         runs.append((h, values, panels))
         print(f"panel size {h} m: {panels} panels, {wall:.1f} s wall, {cpu:.1f} s CPU ({len(OMEGAS)} frequencies)")
     print(f"\na = {RADIUS} m, T = {DRAFT} m, h = {DEPTH} m, rho = {RHO}, g = {G}; about the waterline centre; lid = {args.lid};"
-          f" reference N = {args.modes} gap modes (change from N = {args.modes // 2} in the last column)\n")
+          f" reference: {args.matching} matching, N = {args.modes} gap modes (change from N = {args.modes // 2} in the"
+          f" 'N/2 change' column; 'classical N = 80' is the first study's reference against this one)\n")
     head = " | ".join(f"{r[2]} panels" for r in runs)
-    print(f"| omega | quantity | eigenfunction | {head} | Richardson (p = 1) | finest within 0.5 % | N/2 change |")
-    print("|---|---|---|" + "---|" * len(runs) + "---|---|---|")
+    print(f"| omega | quantity | eigenfunction | {head} | Richardson (p = 1) | finest within 0.5 % | N/2 change | classical N = 80 |")
+    print("|---|---|---|" + "---|" * len(runs) + "---|---|---|---|")
     for key in ref:
         w, name = key
         r = ref[key]
@@ -89,7 +92,8 @@ def main():
         finest = abs(runs[-1][1][key] / r - 1) <= 5e-3
         change = abs(ref_half[key] / r - 1) if abs(r) > 0 else 0.0
         print(f"| {w} | {name} | {r:.5g} | " + " | ".join(cells) +
-              f" | {rich:.5g} ({100 * (rich / r - 1):+.2f} %) | {'yes' if finest else 'no'} | {change:.1e} |")
+              f" | {rich:.5g} ({100 * (rich / r - 1):+.2f} %) | {'yes' if finest else 'no'} | {change:.1e} |"
+              f" {100 * (old[key] / r - 1):+.3f} % |")
 
 
 if __name__ == "__main__":

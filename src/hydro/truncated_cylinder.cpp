@@ -524,14 +524,17 @@ CylinderResult TruncatedCylinderSolver::solve(double omega) const {
   const double k0 = waves::wavenumber(omega, h, g);
   if (!(k0 * h <= 300.0))
     check::fail("omega", "rad/s", "k0 h <= 300 (k0 h = " + check::format_number(k0 * h) + ")", omega);
-  const int N = options_.modes;
+  // Galerkin: the remainders of its series are small only where lambda_n a >> 1 (rho_n -> 1), so the series run to at
+  // least 4 c / a terms (a slender cylinder over a deep gap; measured 3e-5 for a = 0.1, c = 19.5 m), at most 4000.
+  const bool galerkin = options_.method == CylinderMatching::galerkin;
+  const int N = galerkin ? std::max(options_.modes, std::min(4000, static_cast<int>(std::ceil(4.0 * c / a)))) : options_.modes;
   const int M = static_cast<int>(std::lround(N * h / c));
   const std::vector<double> kj = waves::evanescent_wavenumbers(omega, h, M, g);
   CylinderResult r;
   r.omega = omega, r.wavenumber = k0, r.modes = N, r.exterior_modes = M + 1;
   const Complex A = -I * g / omega;
   const Complex p = -I * omega * rho;  // force = -int p n dS, p = i omega rho phi
-  if (options_.method == CylinderMatching::galerkin) {
+  if (galerkin) {
     solve_galerkin(body_, h, k0, kj, N, options_.edge_functions, g, rho, omega, r);
   } else {
     solve_classical(body_, h, k0, kj, N, g, rho, omega, r);

@@ -50,7 +50,8 @@ struct CylinderSolverOptions {
   /// Matching method; galerkin by default.
   CylinderMatching method = CylinderMatching::galerkin;
   /// Gap modes N under the body (classical: 1..400; galerkin: 1..4000, the terms of the interior series summed
-  /// term by term beside their closed-form tails); the exterior uses round(N h / (h - T)) + 1 modes.
+  /// term by term beside their closed-form tails; at least min(4000, 4 (h - T) / a), which a slender cylinder over a
+  /// deep gap needs); the exterior uses round(N h / (h - T)) + 1 modes.
   int modes = 40;
   /// Edge functions P of the Galerkin matching (1..16); ignored by the classical matching.
   int edge_functions = 8;
@@ -62,7 +63,7 @@ struct CylinderSolverOptions {
 struct CylinderResult {
   double omega = 0.0;       ///< [rad/s]
   double wavenumber = 0.0;  ///< k0 [rad/m]
-  int modes = 0;            ///< gap modes N used
+  int modes = 0;            ///< gap modes N used (galerkin: at least 4 (h - T) / a)
   int exterior_modes = 0;   ///< exterior modes (propagating + evanescent) used
   /// A_ij [kg, kg m, kg m^2]: force i from acceleration of mode j, about the reference point.
   Matrix3 added_mass{};

@@ -255,6 +255,18 @@ TEST(TruncatedCylinderGalerkin, LowFrequencyLimits) {
   EXPECT_NEAR(std::abs(r.excitation[surge]), morison, 1e-3 * morison) << std::abs(r.excitation[surge]) << " " << morison;
 }
 
+// A slender cylinder over a deep gap (a = 0.1, T = 0.5, h = 20 m): the remainders need lambda_n a >> 1, so the Galerkin
+// series run to 4 c / a = 780 terms whatever `modes` says (with only 40 terms A11 was 3 % off); against 2000 terms.
+TEST(TruncatedCylinderGalerkin, SlenderCylinderSeriesAreLongEnough) {
+  const Case c{0.1, 0.5, 20.0, 1.0};
+  const auto r = solve(c, 40, 0.0, galerkin), fine = solve(c, 2000, 0.0, galerkin);
+  EXPECT_EQ(r.modes, 780);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.added_mass[i][i], fine.added_mass[i][i], 1e-4 * fine.added_mass[i][i]) << i;
+    EXPECT_NEAR(r.radiation_damping[i][i], fine.radiation_damping[i][i], 1e-4 * fine.radiation_damping[i][i]) << i;
+  }
+}
+
 TEST(TruncatedCylinderGalerkin, RejectsBadOptions) {
   const nami::Environment env{g, rho, 2.0};
   CylinderSolverOptions bad;
