@@ -8,7 +8,9 @@
 // the body, r < a, -h < z < -T, in cos(n pi (z+h)/c) (c = h - T) times I_m(n pi r/c) and r^m, plus a
 // particular solution for the bottom's velocity in heave and pitch. Angular order m = 0 is heave, m = 1
 // surge and pitch. The two expansions are matched at r = a with N gap modes and round(N h / c) + 1
-// exterior modes; the results converge algebraically in N (the edge r = a, z = -T is singular).
+// exterior modes. By default (CylinderMatching::galerkin) the radial velocity on the gap is expanded in edge
+// functions that carry its rho^(-1/3) singularity at the edge r = a, z = -T, and the results converge fast and
+// monotonically (1e-4 at N = 40); the classical matching converges algebraically and not monotonically in N.
 //
 // Complex amplitudes follow capytaine: x(t) = Re{X e^{-i omega t}} (docs/conventions.md). Degrees of
 // freedom Surge (x), Heave (z), Pitch (rotation about the y axis through (0, 0, reference_z); positive
