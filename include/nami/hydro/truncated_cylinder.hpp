@@ -8,7 +8,9 @@
 // the body, r < a, -h < z < -T, in cos(n pi (z+h)/c) (c = h - T) times I_m(n pi r/c) and r^m, plus a
 // particular solution for the bottom's velocity in heave and pitch. Angular order m = 0 is heave, m = 1
 // surge and pitch. The two expansions are matched at r = a with N gap modes and round(N h / c) + 1
-// exterior modes; the results converge algebraically in N (the edge r = a, z = -T is singular).
+// exterior modes. By default (CylinderMatching::galerkin) the radial velocity on the gap is expanded in edge
+// functions that carry its rho^(-1/3) singularity at the edge r = a, z = -T, and the results converge fast and
+// monotonically (1e-4 at N = 40); the classical matching converges algebraically and not monotonically in N.
 //
 // Complex amplitudes follow capytaine: x(t) = Re{X e^{-i omega t}} (docs/conventions.md). Degrees of
 // freedom Surge (x), Heave (z), Pitch (rotation about the y axis through (0, 0, reference_z); positive
@@ -19,6 +21,7 @@
 #include <array>
 #include <complex>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "nami/core/environment.hpp"
@@ -33,9 +36,27 @@ struct TruncatedCylinder {
   double reference_z = 0.0;  ///< z of the rotation centre [m] (z up, 0 on the still water line)
 };
 
+/// How the two expansions are matched at r = a (docs/theory/truncated_cylinder.md).
+enum class CylinderMatching {
+  /// Galerkin matching in edge functions (1 - t^2)^(-1/3) C_2p^(1/6)(t) for the radial velocity on the gap, which
+  /// carry the rho^(-1/3) singularity at the bottom edge: converges fast in edge_functions and in modes (section 6).
+  galerkin,
+  /// Classical eigenfunction matching (Yeung 1981, Garrett 1971): converges algebraically and not monotonically in modes.
+  classical,
+};
+[[nodiscard]] std::string to_string(CylinderMatching method);
+/// "galerkin" or "classical"; InvalidArgument otherwise.
+[[nodiscard]] CylinderMatching cylinder_matching_from_string(const std::string& name);
+
 struct CylinderSolverOptions {
-  /// Gap modes N under the body (>= 1, <= 400); the exterior uses round(N h / (h - T)) + 1 modes.
+  /// Matching method; galerkin by default.
+  CylinderMatching method = CylinderMatching::galerkin;
+  /// Gap modes N under the body (classical: 1..400; galerkin: 1..4000, the terms of the interior series summed
+  /// term by term beside their closed-form tails; at least min(4000, 4 (h - T) / a), which a slender cylinder over a
+  /// deep gap needs); the exterior uses round(N h / (h - T)) + 1 modes.
   int modes = 40;
+  /// Edge functions P of the Galerkin matching (1..16); ignored by the classical matching.
+  int edge_functions = 8;
   /// True when every field is in its domain; otherwise false with the reason in *why.
   [[nodiscard]] bool IsValid(std::string* why) const;
 };
@@ -44,7 +65,7 @@ struct CylinderSolverOptions {
 struct CylinderResult {
   double omega = 0.0;       ///< [rad/s]
   double wavenumber = 0.0;  ///< k0 [rad/m]
-  int modes = 0;            ///< gap modes N used
+  int modes = 0;            ///< gap modes N used (galerkin: at least 4 (h - T) / a)
   int exterior_modes = 0;   ///< exterior modes (propagating + evanescent) used
   /// A_ij [kg, kg m, kg m^2]: force i from acceleration of mode j, about the reference point.
   Matrix3 added_mass{};
