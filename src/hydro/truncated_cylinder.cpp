@@ -481,7 +481,7 @@ std::string to_string(CylinderMatching method) { return method == CylinderMatchi
 CylinderMatching cylinder_matching_from_string(const std::string& name) {
   if (name == "galerkin") return CylinderMatching::galerkin;
   if (name == "classical") return CylinderMatching::classical;
-  throw InvalidArgument("matching method must be galerkin or classical, got '" + name + "'");
+  check::fail("matching (--matching)", "-", "galerkin or classical", std::string_view(name));
 }
 
 bool CylinderSolverOptions::IsValid(std::string* why) const {
