@@ -10,7 +10,9 @@ errors per mesh, and a first-order Richardson extrapolation in the panel size fr
 
 Run (after building _core):
   PYTHONPATH=build/python .venv/bin/python bench/bem_cylinder_eigenfunction.py [--panel-sizes 0.2,0.14,0.1,0.07]
-      [--lid auto|on|off] [--modes 80]
+      [--lid auto|on|off] [--modes 80] [--edge-grading 0]
+--edge-grading g in [0, 1] grades the panels toward the bottom edge, the waterline and the rim at the same panel
+count (nami.hydro.bem's edge_grading; docs/verification.md "Issue 10: panel grading toward sharp edges").
 """
 import argparse
 import math
@@ -42,10 +44,10 @@ def reference(modes):
     return out
 
 
-def panel_method(h, lid):
+def panel_method(h, lid, grading=0.0):
     t0, c0 = time.perf_counter(), time.process_time()
-    ds = hydro.bem(OMEGAS, [0.0], body=f"cylinder:{RADIUS},{DRAFT}", panel_size=h, depth=DEPTH, rho=RHO, g=G, lid=lid,
-                   symmetry="auto")
+    ds = hydro.bem(OMEGAS, [0.0], body=f"cylinder:{RADIUS},{DRAFT}", panel_size=h, edge_grading=grading, depth=DEPTH, rho=RHO,
+                   g=G, lid=lid, symmetry="auto")
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     out = {}
     for k, w in enumerate(OMEGAS):
@@ -63,16 +65,17 @@ def main():
     p.add_argument("--panel-sizes", default="0.2,0.14,0.1,0.07")
     p.add_argument("--lid", default="auto")
     p.add_argument("--modes", type=int, default=80)
+    p.add_argument("--edge-grading", type=float, default=0.0)
     args = p.parse_args()
     sizes = [float(s) for s in args.panel_sizes.split(",")]
     ref = reference(args.modes)
     ref_half = reference(args.modes // 2)
     runs = []
     for h in sizes:
-        values, panels, wall, cpu = panel_method(h, args.lid)
+        values, panels, wall, cpu = panel_method(h, args.lid, args.edge_grading)
         runs.append((h, values, panels))
         print(f"panel size {h} m: {panels} panels, {wall:.1f} s wall, {cpu:.1f} s CPU ({len(OMEGAS)} frequencies)")
-    print(f"\na = {RADIUS} m, T = {DRAFT} m, h = {DEPTH} m, rho = {RHO}, g = {G}; about the waterline centre; lid = {args.lid};"
+    print(f"\na = {RADIUS} m, T = {DRAFT} m, h = {DEPTH} m, rho = {RHO}, g = {G}; about the waterline centre; lid = {args.lid}; edge grading {args.edge_grading};"
           f" reference N = {args.modes} gap modes (change from N = {args.modes // 2} in the last column)\n")
     head = " | ".join(f"{r[2]} panels" for r in runs)
     print(f"| omega | quantity | eigenfunction | {head} | Richardson (p = 1) | finest within 0.5 % | N/2 change |")

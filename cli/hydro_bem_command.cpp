@@ -34,6 +34,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 struct BemOptions {
   std::string mesh_file, case_file, body, write_mesh;
   double panel_size = 0.0;
+  double edge_grading = 0.0;
   std::string depth = "inf", omega, headings_deg = "0";
   double rho = sea_water_density, g = standard_gravity;
   bool rho_given = false, g_given = false, depth_given = false;
@@ -131,7 +132,10 @@ int run_bem(const BemOptions& o) {
     for (const auto& b : c.structure.body.boxes) extent = std::max({extent, b.length, b.width});
     for (const auto& cy : c.structure.body.cylinders) extent = std::max(extent, cy.diameter);
     const double size = o.panel_size > 0 ? o.panel_size : extent / 20.0;
-    mesh = bem::mesh_body(c.structure.body, report.draft, {size});
+    bem::MeshOptions mesh_options;
+    mesh_options.panel_size = size;
+    mesh_options.edge_grading = o.edge_grading;
+    mesh = bem::mesh_body(c.structure.body, report.draft, mesh_options);
     source = c.name + " at draft " + check::format_number(report.draft) + " m";
     // Mass properties of the case's weights; the yaw inertia is taken as I_xx + I_yy (a flat body's), an
     // assumption stated in the output's attributes.
@@ -148,7 +152,7 @@ int run_bem(const BemOptions& o) {
     source = o.mesh_file;
   } else {
     if (!(o.panel_size > 0)) check::fail("--panel-size", "m", "> 0 with --body", o.panel_size);
-    mesh = bem::mesh_shape(o.body, o.panel_size);
+    mesh = bem::mesh_shape(o.body, o.panel_size, o.edge_grading);
     source = o.body;
   }
   if (o.rho_given) env.rho = o.rho;
@@ -224,6 +228,11 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
   app->add_option("--case", o->case_file, "case file (TOML, docs/case_files.md): its body at its draft, environment and weights");
   app->add_option("--body", o->body, "a verification shape [m]: hemisphere:R | sphere:R,z_centre | cylinder:R,draft | box:L,B,draft");
   app->add_option("--panel-size", o->panel_size, "target panel size [m] for --case/--body (--case default: largest plan dimension / 20)");
+  app->add_option("--edge-grading", o->edge_grading,
+                  "panel grading toward sharp edges [-] in [0, 1] for --case/--body: 0 equal panels, 1 cosine spacing (the "
+                  "same panel count; boxes' faces toward their edges, cylinders' sides toward the bottom edge and the waterline, "
+                  "their disks toward the rim; docs/verification.md \"Issue 10: panel grading\")")
+      ->capture_default_str();
   app->add_option("--write-mesh", o->write_mesh,
                   "also write the mesh used as a WAMIT .gdf file [m] (its planes of symmetry as ISX/ISY unless --symmetry off; "
                   "without --omega: only write it)");

@@ -20,12 +20,12 @@ namespace nami::python {
 namespace bind_bem_helpers {
 
 std::string solve_to_json(const std::optional<std::string>& mesh_file, const std::optional<std::string>& body, double panel_size,
-                          nb::handle omega, nb::handle wave_direction, double depth, double rho, double g,
+                          double edge_grading, nb::handle omega, nb::handle wave_direction, double depth, double rho, double g,
                           const std::vector<double>& rotation_centre, int threads, const std::string& lid, const std::string& symmetry,
                           std::optional<double> mass, const std::vector<double>& cog, const std::vector<double>& gyradius,
                           bool near_field) {
   if (mesh_file.has_value() == body.has_value()) throw InvalidArgument("give exactly one of mesh (a .gdf or .dat file) or body (a shape)");
-  const bem::Mesh mesh = mesh_file ? bem::read_mesh(*mesh_file) : bem::mesh_shape(*body, panel_size);
+  const bem::Mesh mesh = mesh_file ? bem::read_mesh(*mesh_file) : bem::mesh_shape(*body, panel_size, edge_grading);
   if (rotation_centre.size() != 3) throw InvalidArgument("rotation_centre [m] must have 3 values (x, y, z)");
   bem::SolverOptions options;
   options.rotation_centre = {rotation_centre[0], rotation_centre[1], rotation_centre[2]};
@@ -50,7 +50,7 @@ std::string solve_to_json(const std::optional<std::string>& mesh_file, const std
 
 void bind_bem(nb::module_& m) {
   using namespace bind_bem_helpers;
-  m.def("_bem_json", &solve_to_json, "mesh"_a.none(), "body"_a.none(), "panel_size"_a, "omega"_a, "wave_direction"_a, "depth"_a, "rho"_a,
+  m.def("_bem_json", &solve_to_json, "mesh"_a.none(), "body"_a.none(), "panel_size"_a, "edge_grading"_a, "omega"_a, "wave_direction"_a, "depth"_a, "rho"_a,
         "g"_a, "rotation_centre"_a, "threads"_a, "lid"_a, "symmetry"_a, "mass"_a.none(), "cog"_a, "gyradius"_a, "near_field"_a,
         "The panel method's results as xarray's Dataset.to_dict() JSON (use nami.hydro.bem).");
   m.def(

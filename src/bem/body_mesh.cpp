@@ -31,14 +31,13 @@ std::vector<double> nodes(double a, double b, int count) {
   return out;
 }
 
-// A flat grid of panels on the parallelogram p0 + s eu + t ew, s, t in [0, 1]; normals along eu x ew.
-void add_grid(std::vector<Panel>& out, const Vec& p0, const Vec& eu, const Vec& ew, int nu, int nw) {
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nw; ++j) {
-      const double s0 = double(i) / nu, s1 = double(i + 1) / nu, t0 = double(j) / nw, t1 = double(j + 1) / nw;
-      out.push_back(Panel::from_vertices(p0 + s0 * eu + t0 * ew, p0 + s1 * eu + t0 * ew, p0 + s1 * eu + t1 * ew,
-                                         p0 + s0 * eu + t1 * ew));
-    }
+// A flat grid of panels on the parallelogram p0 + s eu + t ew at the nodes s, t in [0, 1]; normals along eu x ew.
+void add_grid(std::vector<Panel>& out, const Vec& p0, const Vec& eu, const Vec& ew, const std::vector<double>& s,
+              const std::vector<double>& t) {
+  for (std::size_t i = 0; i + 1 < s.size(); ++i)
+    for (std::size_t j = 0; j + 1 < t.size(); ++j)
+      out.push_back(Panel::from_vertices(p0 + s[i] * eu + t[j] * ew, p0 + s[i + 1] * eu + t[j] * ew,
+                                         p0 + s[i + 1] * eu + t[j + 1] * ew, p0 + s[i] * eu + t[j + 1] * ew));
 }
 
 // A footprint touching a horizontal face: a rectangle (dropped cells) or a circle (a ring of panels
@@ -57,8 +56,9 @@ struct CircleNodes {
 };
 
 // A horizontal rectangle [xa, xb] x [ya, yb] at height z with normal +z (up) or -z, footprints removed.
+// Segments ending on the face's edges (outside circles' frames) are graded toward them by `grading` (graded_nodes).
 void add_horizontal_face(std::vector<Panel>& out, std::vector<CircleNodes>& circles, double xa, double xb, double ya,
-                         double yb, double z, bool up, std::vector<Footprint> footprints, double h) {
+                         double yb, double z, bool up, std::vector<Footprint> footprints, double h, double grading) {
   std::vector<double> bx{xa, xb}, by{ya, yb};
   for (auto& f : footprints) {
     if (f.circle) {
@@ -80,17 +80,28 @@ void add_horizontal_face(std::vector<Panel>& out, std::vector<CircleNodes>& circ
     for (double e : {f.y - f.half_y, f.y + f.half_y})
       if (e > ya && e < yb) by.push_back(e);
   }
-  auto refine = [&](std::vector<double> b) {
+  // A segment inside a circle's frame keeps equal steps (the column's nodes around its circle come from them).
+  auto in_frame = [&](double lo, double hi, bool along_x) {
+    const double middle = 0.5 * (lo + hi);
+    return std::any_of(footprints.begin(), footprints.end(), [&](const Footprint& f) {
+      return f.circle && (along_x ? std::abs(middle - f.x) < f.half_x : std::abs(middle - f.y) < f.half_y);
+    });
+  };
+  auto refine = [&](std::vector<double> b, bool along_x) {
     std::sort(b.begin(), b.end());
     b.erase(std::unique(b.begin(), b.end(), [](double p, double q) { return std::abs(p - q) < 1e-9 * (1 + std::abs(p)); }), b.end());
     std::vector<double> all{b.front()};
     for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-      const auto n = nodes(b[i], b[i + 1], divisions(b[i + 1] - b[i], h));
+      const bool framed = in_frame(b[i], b[i + 1], along_x), first = i == 0 && !framed, last = i + 2 == b.size() && !framed;
+      const int count = divisions(b[i + 1] - b[i], h);
+      const auto n = first || last ? graded_nodes(b[i], b[i + 1], count, grading,
+                                                  first && last ? GradedEnds::both : first ? GradedEnds::start : GradedEnds::end)
+                                   : nodes(b[i], b[i + 1], count);
       all.insert(all.end(), n.begin() + 1, n.end());
     }
     return all;
   };
-  const auto X = refine(bx), Y = refine(by);
+  const auto X = refine(bx, true), Y = refine(by, false);
   auto inside = [](const Footprint& f, double x, double y) { return std::abs(x - f.x) < f.half_x && std::abs(y - f.y) < f.half_y; };
   auto quad = [&](const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
     out.push_back(up ? Panel::from_vertices(a, b, c, d) : Panel::from_vertices(a, d, c, b));
@@ -136,9 +147,10 @@ void add_horizontal_face(std::vector<Panel>& out, std::vector<CircleNodes>& circ
 }
 
 // The side of a vertical cylinder between z0 and z1, nodes at `angles` (counter-clockwise, one turn).
+// The panels are graded toward both ends (the bottom edge or a junction, and the waterline) by `grading`.
 void add_cylinder_side(std::vector<Panel>& out, double x, double y, double radius, double z0, double z1,
-                       const std::vector<double>& angles, double h) {
-  const auto Z = nodes(z0, z1, divisions(z1 - z0, h));
+                       const std::vector<double>& angles, int count, double grading) {
+  const auto Z = graded_nodes(z0, z1, count, grading);
   const std::size_t n = angles.size();
   for (std::size_t k = 0; k < n; ++k) {
     const double a = angles[k], b = angles[(k + 1) % n];
@@ -150,10 +162,10 @@ void add_cylinder_side(std::vector<Panel>& out, double x, double y, double radiu
   }
 }
 
-// A horizontal disk at z, normal +z (up) or -z, rings of width about h.
+// A horizontal disk at z, normal +z (up) or -z, `rings` rings graded toward the rim by `grading`.
 void add_disk(std::vector<Panel>& out, double x, double y, double radius, double z, bool up, const std::vector<double>& angles,
-              int rings) {
-  const auto R = nodes(0.0, radius, rings);
+              int rings, double grading) {
+  const auto R = graded_nodes(0.0, radius, rings, grading, GradedEnds::end);
   const std::size_t n = angles.size();
   auto point = [&](double r, double a) { return Vec{x + r * std::cos(a), y + r * std::sin(a), z}; };
   for (std::size_t i = 0; i + 1 < R.size(); ++i)
@@ -191,14 +203,47 @@ bool on_or_inside_cylinder(const hydro::VerticalCylinder& c, const Vec& p, doubl
 
 }  // namespace
 
+std::vector<double> graded_nodes(double a, double b, int count, double grading, GradedEnds ends) {
+  check::finite(a, "graded nodes start", "m");
+  check::finite(b, "graded nodes end", "m");
+  check::integer_in_range(count, 1, 1000000, "graded nodes count");
+  check::in_range(grading, 0.0, 1.0, "edge_grading", "-");
+  // The clustered fraction c(s) of the interval at s = i / count (declared in body_mesh.hpp).
+  auto fraction = [&](double s) {
+    switch (ends) {
+      case GradedEnds::both: return (1 - grading) * s + grading * 0.5 * (1 - std::cos(pi * s));
+      case GradedEnds::end: return (1 - grading) * s + grading * std::sin(0.5 * pi * s);
+      case GradedEnds::start: break;
+    }
+    return (1 - grading) * s + grading * (1 - std::cos(0.5 * pi * s));
+  };
+  std::vector<double> out(count + 1);
+  if (ends == GradedEnds::both) {
+    // Mirrored about the midpoint exactly: x_{count - i} = a + b - x_i, the middle node (even count) on it.
+    const double middle = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (int i = 0; 2 * i <= count; ++i) {
+      const double offset = half * (1 - 2 * fraction(double(i) / count));
+      out[i] = middle - offset;
+      out[count - i] = middle + offset;
+    }
+    if (count % 2 == 0) out[count / 2] = middle;
+  } else {
+    for (int i = 0; i <= count; ++i) out[i] = a + (b - a) * fraction(double(i) / count);
+  }
+  out.front() = a;
+  out.back() = b;
+  return out;
+}
+
 Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options) {
   check::positive(options.panel_size, "panel_size", "m");
   check::integer_in_range(options.min_circle_panels, 8, 100000, "min_circle_panels");
+  check::in_range(options.edge_grading, 0.0, 1.0, "edge_grading", "-");
   body.validate();
   check::finite(draft, "draft", "m");
   if (!(draft > body.lowest_point()))
     check::fail("draft", "m", detail::format("> the body's lowest point {:g}", body.lowest_point()), draft);
-  const double h = options.panel_size;
+  const double h = options.panel_size, grading = options.edge_grading;
   Mesh mesh;
   mesh.name = "body";
   auto& out = mesh.panels;
@@ -229,15 +274,17 @@ Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options
     const double z0 = b.z_bottom - draft, z1 = std::min(top, draft) - draft;
     const double xa = b.x - 0.5 * b.length, xb = b.x + 0.5 * b.length, ya = b.y - 0.5 * b.width, yb = b.y + 0.5 * b.width;
     std::vector<CircleNodes> circles;
-    add_horizontal_face(out, circles, xa, xb, ya, yb, z0, false, footprints_at(b.z_bottom, false, i), h);
-    if (top < draft) add_horizontal_face(out, circles, xa, xb, ya, yb, z1, true, footprints_at(top, true, i), h);
+    add_horizontal_face(out, circles, xa, xb, ya, yb, z0, false, footprints_at(b.z_bottom, false, i), h, grading);
+    if (top < draft) add_horizontal_face(out, circles, xa, xb, ya, yb, z1, true, footprints_at(top, true, i), h, grading);
     for (auto& c : circles) cylinder_angles[c.cylinder] = std::move(c.angles);
-    const int nz = divisions(z1 - z0, h), nx = divisions(b.length, h), ny = divisions(b.width, h);
+    // The sides' nodes as fractions of the edges, graded toward the box's edges.
+    const auto sz = graded_nodes(0.0, 1.0, divisions(z1 - z0, h), grading), sx = graded_nodes(0.0, 1.0, divisions(b.length, h), grading),
+               sy = graded_nodes(0.0, 1.0, divisions(b.width, h), grading);
     std::vector<Panel> sides;
-    add_grid(sides, {xb, ya, z0}, {0, b.width, 0}, {0, 0, z1 - z0}, ny, nz);
-    add_grid(sides, {xa, yb, z0}, {0, -b.width, 0}, {0, 0, z1 - z0}, ny, nz);
-    add_grid(sides, {xb, yb, z0}, {-b.length, 0, 0}, {0, 0, z1 - z0}, nx, nz);
-    add_grid(sides, {xa, ya, z0}, {b.length, 0, 0}, {0, 0, z1 - z0}, nx, nz);
+    add_grid(sides, {xb, ya, z0}, {0, b.width, 0}, {0, 0, z1 - z0}, sy, sz);
+    add_grid(sides, {xa, yb, z0}, {0, -b.width, 0}, {0, 0, z1 - z0}, sy, sz);
+    add_grid(sides, {xb, yb, z0}, {-b.length, 0, 0}, {0, 0, z1 - z0}, sx, sz);
+    add_grid(sides, {xa, ya, z0}, {b.length, 0, 0}, {0, 0, z1 - z0}, sx, sz);
     // Side panels against another primitive's face are not wetted.
     for (const auto& p : sides) {
       Vec c = panel_geometry(p).centroid;
@@ -255,7 +302,7 @@ Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options
     const double z0 = c.z_bottom - draft, z1 = std::min(top, draft) - draft;
     const bool standing = cylinder_angles[i].has_value();
     const auto angles = standing ? *cylinder_angles[i] : uniform_angles(circle_panels(radius, options));
-    add_cylinder_side(out, c.x, c.y, radius, z0, z1, angles, h);
+    add_cylinder_side(out, c.x, c.y, radius, z0, z1, angles, divisions(z1 - z0, h), grading);
     const int rings = divisions(radius, h);
     // A face of the cylinder touching another primitive is not wetted; only whole cover is supported.
     auto covered_face = [&](double z_face, bool from_above) {
@@ -278,8 +325,8 @@ Mesh mesh_body(const hydro::Body& body, double draft, const MeshOptions& options
                                           i + 1, c.name));
       return false;
     };
-    if (!standing && !covered_face(c.z_bottom, false)) add_disk(out, c.x, c.y, radius, z0, false, angles, rings);
-    if (top < draft && !covered_face(top, true)) add_disk(out, c.x, c.y, radius, z1, true, angles, rings);
+    if (!standing && !covered_face(c.z_bottom, false)) add_disk(out, c.x, c.y, radius, z0, false, angles, rings, grading);
+    if (top < draft && !covered_face(top, true)) add_disk(out, c.x, c.y, radius, z1, true, angles, rings, grading);
   }
   if (out.empty()) throw InvalidArgument(detail::format("draft [m] {:g} leaves no wetted surface", draft));
   return mesh;
@@ -385,17 +432,18 @@ Mesh mesh_hemisphere(double radius, int n_theta, int n_phi) {
   return mesh;
 }
 
-Mesh mesh_vertical_cylinder(double radius, double draft, int n_r, int n_z, int n_phi) {
+Mesh mesh_vertical_cylinder(double radius, double draft, int n_r, int n_z, int n_phi, double edge_grading) {
   check::positive(radius, "radius", "m");
   check::positive(draft, "draft", "m");
   check::integer_in_range(n_r, 1, 10000, "n_r");
   check::integer_in_range(n_z, 1, 10000, "n_z");
   check::integer_in_range(n_phi, 4, 10000, "n_phi");
+  check::in_range(edge_grading, 0.0, 1.0, "edge_grading", "-");
   Mesh mesh;
   mesh.name = "cylinder";
   const auto angles = uniform_angles(n_phi);
-  add_cylinder_side(mesh.panels, 0, 0, radius, -draft, 0.0, angles, draft / n_z);
-  add_disk(mesh.panels, 0, 0, radius, -draft, false, angles, n_r);
+  add_cylinder_side(mesh.panels, 0, 0, radius, -draft, 0.0, angles, n_z, edge_grading);
+  add_disk(mesh.panels, 0, 0, radius, -draft, false, angles, n_r, edge_grading);
   return mesh;
 }
 
@@ -419,8 +467,9 @@ std::vector<double> parse_numbers(std::string_view text, std::string_view name, 
   return values;
 }
 
-Mesh mesh_shape(std::string_view spec, double panel_size) {
+Mesh mesh_shape(std::string_view spec, double panel_size, double edge_grading) {
   check::positive(panel_size, "panel_size", "m");
+  check::in_range(edge_grading, 0.0, 1.0, "edge_grading", "-");
   const auto colon = spec.find(':');
   const char* forms = "hemisphere:R | sphere:R,z_centre | cylinder:R,draft | box:L,B,draft";
   if (colon == std::string_view::npos) check::fail("body", "m", forms, spec);
@@ -441,13 +490,16 @@ Mesh mesh_shape(std::string_view spec, double panel_size) {
   }
   if (kind == "cylinder") {
     need(2);
-    return mesh_vertical_cylinder(values[0], values[1], count(values[0]), count(values[1]), around(values[0]));
+    return mesh_vertical_cylinder(values[0], values[1], count(values[0]), count(values[1]), around(values[0]), edge_grading);
   }
   if (kind == "box") {
     need(3);
     hydro::Body b;
     b.boxes.push_back({"box", 0, 0, 0, values[0], values[1], values[2]});
-    auto mesh = mesh_body(b, values[2], {panel_size});
+    MeshOptions options;
+    options.panel_size = panel_size;
+    options.edge_grading = edge_grading;
+    auto mesh = mesh_body(b, values[2], options);
     mesh.name = "box";
     return mesh;
   }
