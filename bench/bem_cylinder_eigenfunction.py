@@ -10,7 +10,7 @@ errors per mesh, and a first-order Richardson extrapolation in the panel size fr
 
 Run (after building _core):
   PYTHONPATH=build/python .venv/bin/python bench/bem_cylinder_eigenfunction.py [--panel-sizes 0.2,0.14,0.1,0.07]
-      [--lid auto|on|off] [--modes 80] [--edge-grading 0]
+      [--lid auto|on|off] [--modes 80] [--edge-grading 1]
 --edge-grading g in [0, 1] grades the panels toward the bottom edge, the waterline and the rim at the same panel
 count (nami.hydro.bem's edge_grading; docs/verification.md "Issue 10: panel grading toward sharp edges").
 """
@@ -44,7 +44,7 @@ def reference(modes):
     return out
 
 
-def panel_method(h, lid, grading=0.0):
+def panel_method(h, lid, grading=1.0):
     t0, c0 = time.perf_counter(), time.process_time()
     ds = hydro.bem(OMEGAS, [0.0], body=f"cylinder:{RADIUS},{DRAFT}", panel_size=h, edge_grading=grading, depth=DEPTH, rho=RHO,
                    g=G, lid=lid, symmetry="auto")
@@ -65,7 +65,7 @@ def main():
     p.add_argument("--panel-sizes", default="0.2,0.14,0.1,0.07")
     p.add_argument("--lid", default="auto")
     p.add_argument("--modes", type=int, default=80)
-    p.add_argument("--edge-grading", type=float, default=0.0)
+    p.add_argument("--edge-grading", type=float, default=1.0)
     args = p.parse_args()
     sizes = [float(s) for s in args.panel_sizes.split(",")]
     ref = reference(args.modes)

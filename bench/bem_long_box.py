@@ -16,7 +16,7 @@ exciting forces (complex: |X_3D / L - X_2D| / |X_2D|) and the fixed body's far-f
 
 Run (after building _core):
   PYTHONPATH=build/python .venv/bin/python bench/bem_long_box.py [--lengths 5,10,20,40] [--panel-sizes 0.5,0.33,0.25]
-      [--edge-grading 0,1] [--kb 0.25,0.5,1.0] [--depth 4]
+      [--edge-grading 0,1] [--kb 0.25,0.5,1.0] [--depth 4] [--lid auto|on|off]
 """
 import argparse
 import math
@@ -49,12 +49,12 @@ def two_d(kbs, depth):
     return out
 
 
-def three_d(length, h, grading, kbs, depth):
+def three_d(length, h, grading, kbs, depth, lid="auto"):
     """The same totals divided by L, the panel count and the CPU time."""
     omegas = [omega_of(kb / (0.5 * BEAM), depth) for kb in kbs]
     c0 = time.process_time()
     ds = hydro.bem(omegas, [0.5 * math.pi], body=f"box:{length},{BEAM},{DRAFT}", panel_size=h, edge_grading=grading,
-                   depth=depth, rho=RHO, g=G, symmetry="auto")
+                   depth=depth, rho=RHO, g=G, symmetry="auto", lid=lid)
     cpu = time.process_time() - c0
     out = {}
     for i, kb in enumerate(kbs):
@@ -88,6 +88,7 @@ def main():
     p.add_argument("--edge-grading", default="0,1")
     p.add_argument("--kb", default="0.25,0.5,1.0", help="k B / 2 [-] of the frequencies")
     p.add_argument("--depth", type=float, default=4.0)
+    p.add_argument("--lid", default="auto")
     args = p.parse_args()
     lengths = [float(s) for s in args.lengths.split(",")]
     sizes = [float(s) for s in args.panel_sizes.split(",")]
@@ -101,7 +102,7 @@ def main():
         for h in sizes:
             runs = {}
             for L in lengths:
-                values, panels, cpu = three_d(L, h, grading, kbs, args.depth)
+                values, panels, cpu = three_d(L, h, grading, kbs, args.depth, args.lid)
                 runs[L] = (values, panels)
                 print(f"grading {grading}, panel size {h} m, L = {L} m: {panels} panels, {cpu:.1f} s CPU "
                       f"({len(kbs)} frequencies)", flush=True)
@@ -127,6 +128,18 @@ def main():
             shown = f"{abs(r):.5g}" if isinstance(r, complex) else f"{r:.5g}"
             print(f"| {kb} | {q} | {shown} | {100 * error(finest, r):.2f} % | " + " | ".join(cells) +
                   f" | {'yes' if error(last, r) <= 0.01 else 'no'} |")
+    g, h = gradings[-1], sizes[-1]
+    print(f"\nper unit length against L at grading {g}, panel size {h} m (3-D / L / 2-D - 1; complex for X):\n")
+    print("| kB/2 | quantity | " + " | ".join(f"L = {L:g} m" for L in lengths) + " | fit | 2-pt |")
+    print("|---|---|" + "---|" * (len(lengths) + 2))
+    for kb in kbs:
+        for q in QUANTITIES:
+            r = ref[kb][q]
+            vals = [results[(g, h)][L][0][kb][q] for L in lengths]
+            rel = [(v - r) / abs(r) for v in vals]
+            fit, two = extrapolate(lengths, vals), extrapolate(lengths[-2:], vals[-2:])
+            fmt = (lambda z: f"{z.real:+.4f}{z.imag:+.4f}j") if isinstance(r, complex) else (lambda z: f"{z.real:+.4f}")
+            print(f"| {kb} | {q} | " + " | ".join(fmt(x) for x in rel) + f" | {fmt((fit - r) / abs(r))} | {fmt((two - r) / abs(r))} |")
     print("\ncells: |extrapolated - 2-D| / |2-D| from the fit over all lengths / from the two longest; "
           "'within 1 %' for the fit at the last grading and panel size")
 

@@ -34,7 +34,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 struct BemOptions {
   std::string mesh_file, case_file, body, write_mesh;
   double panel_size = 0.0;
-  double edge_grading = 0.0;
+  double edge_grading = 1.0;
   std::string depth = "inf", omega, headings_deg = "0";
   double rho = sea_water_density, g = standard_gravity;
   bool rho_given = false, g_given = false, depth_given = false;

@@ -67,7 +67,7 @@ def to_xarray(sweep):
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, edge_grading=0.0, depth=float("inf"), rho=1025.0,
+def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, edge_grading=1.0, depth=float("inf"), rho=1025.0,
         g=9.80665, rotation_centre=(0.0, 0.0, 0.0), threads=0, lid="auto", symmetry="auto", mass=None,
         cog=(0.0, 0.0, 0.0), gyradius=None, near_field=False):
     """3-D radiation and diffraction by the constant-panel source method, as an xarray.Dataset in capytaine's
@@ -89,7 +89,7 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, e
 
     mesh: a WAMIT .gdf or Nemoh .dat file [m]; or body: "hemisphere:R", "sphere:R,z_centre",
     "cylinder:R,draft" or "box:L,B,draft" [m] meshed with panels of about panel_size [m]; edge_grading [-] in [0, 1]
-    grades a body's panels toward its sharp edges at the same panel count (0 equal panels, 1 cosine spacing: the box's
+    grades a body's panels toward its sharp edges at the same panel count (0 equal panels, 1 cosine spacing, the default: the box's
     faces toward their edges, the cylinder's side toward the bottom edge and the waterline, its bottom toward the rim;
     the sphere and hemisphere ignore it). Frame: z up,
     z = 0 the free surface. omega = 0 and inf are the exact deep-water limits. depth [m] (inf: deep water),

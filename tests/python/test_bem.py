@@ -74,3 +74,21 @@ def test_symmetry_keyword_gives_the_whole_mesh_results():
         assert np.max(np.abs(a - b)) < 1e-10 * np.max(np.abs(b)), name
     with pytest.raises(nami.InvalidArgument, match="symmetry"):
         hydro.bem([1.0], body="hemisphere:1.0", panel_size=0.5, symmetry="yes")
+
+
+def test_edge_grading_keyword_keeps_the_panels_and_checks_its_range():
+    # The same panel count and planes, different panels; the box's volume (heave restoring-free check: the
+    # Froude-Krylov heave force at omega = 0 is rho g times the exact waterplane area, 8 m^2, either way).
+    rho, g = 1000.0, 9.81
+    runs = {e: hydro.bem([0.0], [0.0], body="box:4,2,1", panel_size=0.5, edge_grading=e, rho=rho, g=g, lid="off")
+            for e in (0.0, 1.0)}
+    assert runs[0.0].attrs["panels"] == runs[1.0].attrs["panels"]
+    for ds in runs.values():
+        fk = complex(ds.Froude_Krylov_force.sel(influenced_dof="Heave")[0, 0])
+        assert fk.real == pytest.approx(rho * g * 8.0, rel=1e-9)
+    a0 = float(runs[0.0].added_mass.sel(radiating_dof="Surge", influenced_dof="Surge")[0])
+    a1 = float(runs[1.0].added_mass.sel(radiating_dof="Surge", influenced_dof="Surge")[0])
+    assert a0 != a1
+    for bad in (-0.5, 1.5, float("nan")):
+        with pytest.raises(nami.InvalidArgument, match="edge_grading"):
+            hydro.bem([0.0], body="box:4,2,1", panel_size=0.5, edge_grading=bad)

@@ -18,7 +18,8 @@ def run(*args):
 def test_help_names_the_units():
     r = run("hydro", "bem", "--help")
     assert r.returncode == 0
-    for fragment in ["--mesh", ".gdf", "--omega", "[rad/s]", "--headings-deg", "[deg]", "--depth", "--threads", "netcdf"]:
+    for fragment in ["--mesh", ".gdf", "--omega", "[rad/s]", "--headings-deg", "[deg]", "--depth", "--threads", "netcdf",
+                     "--edge-grading"]:
         assert fragment in r.stdout
     assert "bem" in run("hydro", "--help").stdout
 
@@ -49,7 +50,8 @@ def test_json_netcdf_and_gdf(tmp_path):
 
 def test_bad_input_one_line_and_exit_code(tmp_path):
     for args in [[*BASE, "--omega", "-1"], [*BASE, "--omega", "0", "--format", "xml"], ["hydro", "bem", "--omega", "0"],
-                 [*BASE, "--omega", "0", "--rotation-centre", "1,2"], [*BASE, "--omega", "0", "--lid", "maybe"], [*BASE, "--omega", "0", "--symmetry", "maybe"]]:
+                 [*BASE, "--omega", "0", "--rotation-centre", "1,2"], [*BASE, "--omega", "0", "--lid", "maybe"], [*BASE, "--omega", "0", "--symmetry", "maybe"],
+                 [*BASE, "--omega", "0", "--edge-grading", "2"]]:
         r = run(*args)
         assert r.returncode == 2, (args, r.stderr)
         assert len(r.stderr.strip().splitlines()) == 1

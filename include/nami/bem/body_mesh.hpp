@@ -20,8 +20,10 @@ struct MeshOptions {
   int min_circle_panels = 16;   ///< fewest panels around a circle [-], >= 8 (rounded up to a multiple of 4)
   /// Panel grading toward the sharp edges [-] in [0, 1] (graded_nodes): 0 equal panels, 1 cosine spacing. The
   /// same number of panels on every edge; applies to the boxes' faces (toward their edges) and the cylinders'
-  /// sides (toward the bottom edge and the waterline) and disks (radially toward the rim).
-  double edge_grading = 0.0;
+  /// sides (toward the bottom edge and the waterline) and disks (radially toward the rim). Default 1 by
+  /// measurement: the truncated cylinder's surge, pitch-damping and coupling errors halve or better at equal
+  /// panel count, heave moves by 0.3 % (docs/verification.md "Issue 10: panel grading toward sharp edges").
+  double edge_grading = 1.0;
 };
 
 /// Which ends of an interval graded_nodes clusters its nodes toward.
@@ -56,7 +58,8 @@ Mesh mesh_hemisphere(double radius, int n_theta, int n_phi);
 
 /// A truncated vertical circular cylinder of `radius` and `draft` [m] floating upright (axis on x = y = 0):
 /// `n_r` rings on the bottom, `n_z` panels down the side, `n_phi` around; `edge_grading` [-] in [0, 1] clusters
-/// the side's panels toward the bottom edge and the waterline and the rings toward the rim (graded_nodes).
+/// the side's panels toward the bottom edge and the waterline and the rings toward the rim (graded_nodes; equal
+/// panels by default here, where the counts are given, as in the tests that fix them).
 Mesh mesh_vertical_cylinder(double radius, double draft, int n_r, int n_z, int n_phi, double edge_grading = 0.0);
 
 /// "a,b,c" as finite numbers in any order (shape specifications, CLI triples); throws InvalidArgument
@@ -66,7 +69,7 @@ std::vector<double> parse_numbers(std::string_view text, std::string_view name, 
 /// A verification shape from its text form, with panels of about `panel_size` [m] (> 0):
 /// "hemisphere:R", "sphere:R,z_centre", "cylinder:R,draft" or "box:L,B,draft" [m] (the CLI's --body);
 /// `edge_grading` [-] in [0, 1] grades the box's and the cylinder's panels toward their sharp edges
-/// (MeshOptions::edge_grading; the sphere and hemisphere have none and ignore it).
-Mesh mesh_shape(std::string_view spec, double panel_size, double edge_grading = 0.0);
+/// (MeshOptions::edge_grading, the same default; the sphere and hemisphere have none and ignore it).
+Mesh mesh_shape(std::string_view spec, double panel_size, double edge_grading = 1.0);
 
 }  // namespace nami::bem

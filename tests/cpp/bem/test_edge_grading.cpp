@@ -65,6 +65,14 @@ TEST(EdgeGrading, CosineSpacingClustersTowardTheEdges) {
   EXPECT_NEAR(1 - rim[n - 1], 1 - std::cos(0.5 * pi / n), 1e-15);
 }
 
+TEST(EdgeGrading, DefaultIsCosineSpacing) {
+  // The default chosen by measurement (docs/verification.md "Issue 10: panel grading toward sharp edges").
+  EXPECT_EQ(MeshOptions{}.edge_grading, 1.0);
+  const auto by_default = mesh_shape("box:4,2,1", 0.5), graded = mesh_shape("box:4,2,1", 0.5, 1.0);
+  ASSERT_EQ(by_default.size(), graded.size());
+  for (std::size_t i = 0; i < graded.size(); ++i) EXPECT_EQ(by_default.panels[i].vertices[0], graded.panels[i].vertices[0]);
+}
+
 TEST(EdgeGrading, BadGradingIsRejected) {
   for (double g : {-0.1, 1.1, std::numeric_limits<double>::quiet_NaN()}) {
     EXPECT_THROW(graded_nodes(0.0, 1.0, 4, g), InvalidArgument);
@@ -91,7 +99,7 @@ TEST(EdgeGrading, BadGradingIsRejected) {
 
 TEST(EdgeGrading, GradedBoxTilesItsFacesExactly) {
   const double length = 4.0, beam = 2.0, draft = 1.0;
-  const auto uniform = mesh_shape("box:4,2,1", 0.5), graded = mesh_shape("box:4,2,1", 0.5, 1.0);
+  const auto uniform = mesh_shape("box:4,2,1", 0.5, 0.0), graded = mesh_shape("box:4,2,1", 0.5, 1.0);
   check_mesh(graded);
   EXPECT_EQ(graded.size(), uniform.size());  // the same panel count
   EXPECT_TRUE(near_relative(wetted_area(graded), length * beam + 2 * (length + beam) * draft, 1e-12));
@@ -157,6 +165,7 @@ TEST(EdgeGrading, GradedSemisubKeepsItsVolumeAndBothPlanes) {
     for (double y : {32.5, -32.5}) body.cylinders.push_back({"column", x, y, 15, 55, 40});
   MeshOptions options;
   options.panel_size = 13.0;  // an even number of panels across both planes (10 m would straddle y = 0)
+  options.edge_grading = 0.0;
   const auto uniform = mesh_body(body, 44.7, options);
   options.edge_grading = 1.0;
   const auto graded = mesh_body(body, 44.7, options);
