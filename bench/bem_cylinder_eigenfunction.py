@@ -10,7 +10,9 @@ errors per mesh, and a first-order Richardson extrapolation in the panel size fr
 
 Run (after building _core):
   PYTHONPATH=build/python .venv/bin/python bench/bem_cylinder_eigenfunction.py [--panel-sizes 0.2,0.14,0.1,0.07]
-      [--lid auto|on|off] [--modes 160] [--matching galerkin|classical]
+      [--lid auto|on|off] [--modes 160] [--matching galerkin|classical] [--edge-grading 1]
+--edge-grading g in [0, 1] grades the panels toward the bottom edge, the waterline and the rim at the same panel
+count (nami.hydro.bem's edge_grading; docs/verification.md "Issue 10: panel grading toward sharp edges").
 """
 import argparse
 import math
@@ -42,10 +44,10 @@ def reference(modes, matching="galerkin"):
     return out
 
 
-def panel_method(h, lid):
+def panel_method(h, lid, grading=1.0):
     t0, c0 = time.perf_counter(), time.process_time()
-    ds = hydro.bem(OMEGAS, [0.0], body=f"cylinder:{RADIUS},{DRAFT}", panel_size=h, depth=DEPTH, rho=RHO, g=G, lid=lid,
-                   symmetry="auto")
+    ds = hydro.bem(OMEGAS, [0.0], body=f"cylinder:{RADIUS},{DRAFT}", panel_size=h, edge_grading=grading, depth=DEPTH, rho=RHO,
+                   g=G, lid=lid, symmetry="auto")
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     out = {}
     for k, w in enumerate(OMEGAS):
@@ -64,6 +66,7 @@ def main():
     p.add_argument("--lid", default="auto")
     p.add_argument("--modes", type=int, default=160)
     p.add_argument("--matching", default="galerkin")
+    p.add_argument("--edge-grading", type=float, default=1.0)
     args = p.parse_args()
     sizes = [float(s) for s in args.panel_sizes.split(",")]
     ref = reference(args.modes, args.matching)
@@ -71,12 +74,13 @@ def main():
     old = reference(80, "classical")  # the reference of the first study (docs/verification.md)
     runs = []
     for h in sizes:
-        values, panels, wall, cpu = panel_method(h, args.lid)
+        values, panels, wall, cpu = panel_method(h, args.lid, args.edge_grading)
         runs.append((h, values, panels))
         print(f"panel size {h} m: {panels} panels, {wall:.1f} s wall, {cpu:.1f} s CPU ({len(OMEGAS)} frequencies)")
     print(f"\na = {RADIUS} m, T = {DRAFT} m, h = {DEPTH} m, rho = {RHO}, g = {G}; about the waterline centre; lid = {args.lid};"
-          f" reference: {args.matching} matching, N = {args.modes} gap modes (change from N = {args.modes // 2} in the"
-          f" 'N/2 change' column; 'classical N = 80' is the first study's reference against this one)\n")
+          f" edge grading {args.edge_grading}; reference: {args.matching} matching, N = {args.modes} gap modes (change from"
+          f" N = {args.modes // 2} in the 'N/2 change' column; 'classical N = 80' is the first study's reference against"
+          f" this one)\n")
     head = " | ".join(f"{r[2]} panels" for r in runs)
     print(f"| omega | quantity | eigenfunction | {head} | Richardson (p = 1) | finest within 0.5 % | N/2 change | classical N = 80 |")
     print("|---|---|---|" + "---|" * len(runs) + "---|---|---|---|")

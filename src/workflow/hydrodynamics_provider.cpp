@@ -210,13 +210,16 @@ HydrodynamicsProviderPtr make_hydrodynamics_provider(std::string_view method) {
   throw InvalidArgument("hydrodynamics.method [-] must be bem, strip, import or wamit, got " + std::string(method));
 }
 
-bem::Mesh case_mesh(const Case& c, double panel_size) {
+bem::Mesh case_mesh(const Case& c, double panel_size, double edge_grading) {
   const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
   double extent = 0.0;
   for (const auto& b : c.structure.body.boxes) extent = std::max({extent, b.length, b.width});
   for (const auto& cy : c.structure.body.cylinders) extent = std::max(extent, cy.diameter);
   const double size = panel_size > 0 ? panel_size : c.hydrodynamics.panel_size > 0 ? c.hydrodynamics.panel_size : extent / 20.0;
-  bem::Mesh mesh = bem::mesh_body(c.structure.body, report.draft, {size});
+  bem::MeshOptions options;
+  options.panel_size = size;
+  options.edge_grading = edge_grading;
+  bem::Mesh mesh = bem::mesh_body(c.structure.body, report.draft, options);
   mesh.name = c.name;
   return mesh;
 }

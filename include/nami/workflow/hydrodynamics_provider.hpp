@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "nami/bem/body_mesh.hpp"
 #include "nami/bem/mesh.hpp"
 #include "nami/bem/post_processing.hpp"
 #include "nami/bem/solver.hpp"
@@ -60,8 +61,8 @@ double wave_direction(double relative_heading);
 
 /// The case's body as a panel mesh at its draft (mesh frame), panels of hydrodynamics.panel_size [m]
 /// (0: the largest box or cylinder extent / 20), the same mesh as `nami hydro bem --case`.
-/// panel_size [m] > 0 overrides the case's (the CLI's --panel-size).
-bem::Mesh case_mesh(const Case& c, double panel_size = 0.0);
+/// panel_size [m] > 0 overrides the case's (the CLI's --panel-size); edge_grading [-] in [0, 1] (bem::MeshOptions).
+bem::Mesh case_mesh(const Case& c, double panel_size = 0.0, double edge_grading = bem::MeshOptions{}.edge_grading);
 /// The case's mass properties in the mesh frame: mass, centre of gravity, inertia about G with the roll and
 /// pitch inertia of the hydrostatics and yaw taken as their sum (a flat body's, stated in the outputs), the
 /// mooring stiffness in surge and sway when the case has one. Throws InvalidArgument when the hydrostatics
