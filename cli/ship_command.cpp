@@ -20,6 +20,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/grid.hpp"
+#include "nami/io/hull_file.hpp"
 #include "nami/io/rao_file.hpp"
 #include "nami/io/section_offsets.hpp"
 #include "nami/response/transfer_function.hpp"
@@ -237,7 +238,41 @@ int run_section(const SectionCommandOptions& o) {
   return 0;
 }
 
+// --hull FILE --hull-format --waterline-z-m --ghs-component (nami's CSV offsets table, PDStrip's or GHS's geometry file).
+struct HullFileFlags {
+  std::string format = "auto", component;
+  std::optional<double> waterline_z;
+};
+
+// Reads --hull; without it, the file flags are an error (they would be silently ignored).
+io::HullFile read_hull_flags(const std::string& path, const HullFileFlags& f) {
+  io::HullFileOptions options;
+  options.format = io::hull_format_from_string(f.format);
+  if (f.waterline_z) options.waterline_z = check::finite(*f.waterline_z, "--waterline-z-m", "m");
+  options.component = f.component;
+  return io::read_hull_file(path, options);
+}
+
+void reject_unused_hull_flags(const std::string& path, const HullFileFlags& f) {
+  if (path.empty() && (f.format != "auto" || f.waterline_z || !f.component.empty()))
+    throw InvalidArgument("--hull-format, --waterline-z-m [m] and --ghs-component apply only to --hull FILE");
+}
+
+void add_hull_file_flags(CLI::App* app, HullFileFlags& f) {
+  app->add_option("--hull-format", f.format,
+                  "format of --hull: auto (by extension: .csv nami's offsets table, .gf GHS; otherwise PDStrip when the first "
+                  "record is `ns sym T`) | csv | pdstrip (PDStrip's section offset file, lengths in m, x forward, z up from its "
+                  "origin K) | ghs (GHS geometry file, feet, longitudinal aft)")
+      ->capture_default_str();
+  app->add_option("--waterline-z-m", f.waterline_z,
+                  "height of the still water line in the hull file's frame [m] (GHS: required, the vertical coordinate converted "
+                  "from feet; PDStrip: default the sections' last z, where PDStrip requires every section to end)");
+  app->add_option("--ghs-component", f.component,
+                  "GHS: the component whose shape is the hull (default: the only component of the only displacement part)");
+}
+
 struct HydrostaticsCommandOptions {
+  HullFileFlags file;
   std::string table, wigley, parametric;
   int stations = 41, points = 40;
   double rho = sea_water_density;
@@ -247,13 +282,15 @@ struct HydrostaticsCommandOptions {
 int run_hydrostatics(const HydrostaticsCommandOptions& o) {
   if (o.format != "text" && o.format != "json") check::fail("--format", "-", "text or json", o.format);
   if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
-    throw InvalidArgument("give exactly one of --offsets-table HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
+    throw InvalidArgument("give exactly one of --hull HULL (--offsets-table), --wigley L,B,T and --parametric L=..,B=..,...");
+  reject_unused_hull_flags(o.table, o.file);
   ship::Hull hull;
   std::string source;
   std::vector<std::string> kinds;
   if (!o.table.empty()) {
-    hull = io::read_hull_offsets(o.table);
-    source = o.table;
+    const auto file = read_hull_flags(o.table, o.file);
+    hull = file.hull;
+    source = file.description;
   } else if (!o.parametric.empty()) {
     const auto p = parametric_from_flag(o.parametric, o.stations, o.points, source);
     hull = p.hull;
@@ -297,6 +334,7 @@ int run_hydrostatics(const HydrostaticsCommandOptions& o) {
 }
 
 struct MotionsCommandOptions {
+  HullFileFlags file;
   std::string table, wigley, parametric, fukuda_weights;
   int stations = 21, points = 20;
   std::optional<double> speed, froude;
@@ -316,9 +354,11 @@ struct MotionsCommandOptions {
 ship::Hull motions_hull(const MotionsCommandOptions& o, std::string& source) {
   if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
     throw InvalidArgument("give exactly one of --hull HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
+  reject_unused_hull_flags(o.table, o.file);
   if (!o.table.empty()) {
-    source = o.table;
-    return io::read_hull_offsets(o.table);
+    auto file = read_hull_flags(o.table, o.file);
+    source = file.description;
+    return std::move(file.hull);
   }
   if (!o.parametric.empty()) return parametric_from_flag(o.parametric, o.stations, o.points, source).hull;
   const auto v = parse_numbers(o.wigley, "--wigley", "m, m, m", "three numbers L,B,T");
@@ -486,9 +526,11 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
       "Hydrostatics of a hull upright at the still water line, by integration over its stations (Simpson when equally spaced and "
       "odd in number): volume, displacement, LCB, KB, waterplane area, LCF, BM and KM (transverse), BM (longitudinal), block "
       "coefficient and the sectional areas. Frame: x forward, z up from the waterline, y to port.");
-  hyd->add_option("--offsets-table", hs->table,
-                  "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x), each from the keel (y = 0) to the "
-                  "waterline (z = 0); a station of zero half-breadths is a pointed end");
+  hyd->add_option("--hull,--offsets-table", hs->table,
+                  "HULL file: nami's CSV (header `x [m],z [m],y [m]`, rows grouped by station (increasing x), each from the keel "
+                  "(y = 0) to the waterline (z = 0); a station of zero half-breadths is a pointed end), PDStrip's section offset "
+                  "file or a GHS .gf (--hull-format)");
+  add_hull_file_flags(hyd, hs->file);
   hyd->add_option("--wigley", hs->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
   hyd->add_option("--parametric", hs->parametric, parametric_help);
   hyd->add_option("--stations", hs->stations, "stations of the Wigley or parametric hull [-], odd")->capture_default_str();
@@ -507,8 +549,10 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
       "hydrostatics, mass = displacement at x_G = LCB. Motions about the centre of gravity; pitch bow down positive; phases "
       "relative to the wave elevation at x_G, Re{X exp(-i omega t)}; heading 0 = head seas, 180 deg = following seas.");
   mot->add_option("--hull,--offsets-table", mo->table,
-                  "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x, forward), each from the keel (y = 0) "
-                  "to the waterline (z = 0); a station of zero half-breadths is a pointed end");
+                  "HULL file: nami's CSV (header `x [m],z [m],y [m]`, rows grouped by station (increasing x, forward), each from the "
+                  "keel (y = 0) to the waterline (z = 0); a station of zero half-breadths is a pointed end), PDStrip's section "
+                  "offset file or a GHS .gf (--hull-format)");
+  add_hull_file_flags(mot, mo->file);
   mot->add_option("--wigley", mo->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
   mot->add_option("--parametric", mo->parametric, parametric_help);
   mot->add_option("--stations", mo->stations, "stations of the Wigley or parametric hull [-], odd (4k + 1 for --fukuda-weights)")->capture_default_str();

@@ -73,13 +73,42 @@ def section(offsets=None, *, y=None, z=None, lewis=None, omega, depth=math.inf, 
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def hydrostatics(offsets_table=None, *, wigley=None, stations=41, points=40, rho=1025.0):
+def _hull_file_args(hull_format, waterline_z, component):
+    """(format, waterline_z [m] or NaN, component) for the compiled hull-file readers."""
+    return str(hull_format), math.nan if waterline_z is None else float(waterline_z), "" if component is None else str(component)
+
+
+def read_hull(path, format="auto", *, waterline_z=None, component=None, rho=1025.0):
+    """A hull geometry file as nami's stations and offsets, with its hydrostatics echoed.
+
+    format: "auto" (by extension: .csv nami's offsets table, .gf GHS; otherwise PDStrip when the first record is
+    `ns sym T`), "csv" (header `x [m],z [m],y [m]`), "pdstrip" (PDStrip's section offset file, Soding & Bertram 2009
+    ch. 21.2: lengths in m, x forward, y to port, z up from PDStrip's origin K), "ghs" (GHS Geometry File, Creative
+    Systems appendix A: always in feet, longitudinal coordinates increasing aft; converted to m and to x forward).
+    waterline_z: height of the still water line in the file's frame [m] (GHS: required, the vertical coordinate in
+    metres; PDStrip: default the sections' last z, where PDStrip requires every surface-piercing section to end).
+    component: GHS only, the component whose shape is the hull (default: the only component of the only displacement
+    part). rho [kg/m^3] for the hydrostatics.
+
+    Returns a dict: station_x_m (x forward [m]), sections (per station a tuple (y, z) of starboard half-breadths [m]
+    from the keel to the waterline, z [m] up from the waterline; empty for a pointed end), format, waterline_z_m,
+    description (what was read), hydrostatics (the dict of hydrostatics()). Malformed files raise nami.IoError naming
+    the line; geometry nami cannot take (gaps, asymmetric sections, several crossings of the waterline) raises
+    nami.InvalidArgument naming the line and the section.
+    """
+    return _compiled.read_hull(str(path), *_hull_file_args(format, waterline_z, component), rho)
+
+
+def hydrostatics(offsets_table=None, *, wigley=None, stations=41, points=40, rho=1025.0, hull_format="auto", waterline_z=None,
+                 component=None):
     """Hydrostatics of a hull upright at the still water line, by integration over its stations (Simpson when they
     are equally spaced and odd in number).
 
     Give exactly one of: `offsets_table`, a path to HULL.csv (header `x [m],z [m],y [m]`, rows grouped by station in
     increasing x, each from the keel (y = 0) to the waterline (z = 0)); `wigley` = (L [m], B [m], T [m]), the Wigley
     hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) on `stations` (odd) stations of `points` offsets. rho [kg/m^3].
+    `offsets_table` may also be PDStrip's or GHS's geometry file: hull_format, waterline_z [m] and component as in
+    read_hull().
 
     Returns a dict: volume_m3, displacement_kg, lcb_m, kb_m (above the keel), waterplane_area_m2, lcf_m,
     bm_transverse_m, km_transverse_m, bm_longitudinal_m, draft_m, block_coefficient, station_x_m and
@@ -89,12 +118,12 @@ def hydrostatics(offsets_table=None, *, wigley=None, stations=41, points=40, rho
         from .errors import InvalidArgument
         raise InvalidArgument("give exactly one of offsets_table (a path) and wigley = (L [m], B [m], T [m])")
     if offsets_table is not None:
-        return _compiled.offsets_table_hydrostatics(str(offsets_table), rho)
+        return _compiled.offsets_table_hydrostatics(str(offsets_table), rho, *_hull_file_args(hull_format, waterline_z, component))
     length, beam, draft = wigley
     return _compiled.wigley_hydrostatics(length, beam, draft, int(stations), int(points), rho)
 
 
-def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric=None):
+def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric=None, hull_file=("auto", math.nan, "")):
     """The checks and conversions motions() and loads() share: exactly one hull, omega [rad/s] and headings_deg [deg]
     as arrays (headings in [0, 180]), heading [rad], and the speed [m/s] from speed or froude Fn = U / sqrt(g L)."""
     import numpy as np
@@ -111,7 +140,7 @@ def _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, 
         raise InvalidArgument(f"headings_deg [deg] must be in [0, 180], got {headings_deg.tolist()}")
     heading = np.radians(headings_deg)
     if offsets_table is not None:
-        length = float(np.ptp(_compiled.offsets_table_hydrostatics(str(offsets_table), rho)["station_x_m"]))
+        length = float(np.ptp(_compiled.offsets_table_hydrostatics(str(offsets_table), rho, *hull_file)["station_x_m"]))
     elif parametric is not None:
         length = float(dict(parametric).get("length", math.nan))  # a missing length: the compiled check names it
     else:
@@ -133,12 +162,14 @@ def _threads(threads):
 
 
 def motions(offsets_table=None, *, wigley=None, parametric=None, omega, headings_deg=tuple(range(0, 181, 15)), speed=None, froude=None,
-            stations=21, points=20, gyradius=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32, threads=0):
+            stations=21, points=20, gyradius=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32, threads=0, hull_format="auto",
+            waterline_z=None, component=None):
     """Heave and pitch RAOs of a hull at forward speed by the strip theory of Salvesen, Tuck & Faltinsen (1970), deep
     water, as an xarray.Dataset over (omega, heading).
 
     The hull is exactly one of: `offsets_table`, a path to HULL.csv (header `x [m],z [m],y [m]`, x forward); `wigley` =
-    (L [m], B [m], T [m]) on `stations` (odd) stations of `points` offsets; `parametric`, a dict of parametric_hull()'s
+    (L [m], B [m], T [m]) on `stations` (odd) stations of `points` offsets (`offsets_table` may also be PDStrip's or GHS's
+    geometry file: hull_format, waterline_z [m] and component as in read_hull()); `parametric`, a dict of parametric_hull()'s
     particulars (length, beam, draft [m], cb, cw, cm [-], lcb [m], optional parallel_middle_body [-], stations,
     points). omega: WAVE frequencies [rad/s] > 0 (not
     encounter). headings_deg: relative headings [deg] in [0, 180], 0 = head seas, 180 = following seas. speed: U [m/s]
@@ -160,13 +191,15 @@ def motions(offsets_table=None, *, wigley=None, parametric=None, omega, headings
     import xarray as xr
     from .errors import InvalidArgument
 
-    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric)
+    hull_file = _hull_file_args(hull_format, waterline_z, component)
+    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric,
+                                                        hull_file)
     gyr = 0.0 if gyradius is None else float(gyradius)
     if gyradius is not None and not gyr > 0.0:
         raise InvalidArgument(f"gyradius [m] must be > 0, got {gyradius}")
     if offsets_table is not None:
         r = _compiled.offsets_table_motions(str(offsets_table), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels),
-                                            _threads(threads))
+                                            _threads(threads), *hull_file)
     elif parametric is not None:
         r = _compiled.parametric_motions(dict(parametric), omega, heading, speed, gyr, float(vcg), g, rho, int(min_panels),
                                          _threads(threads))
@@ -186,13 +219,15 @@ def motions(offsets_table=None, *, wigley=None, parametric=None, omega, headings
 
 
 def loads(offsets_table=None, *, wigley=None, parametric=None, omega, headings_deg=(0.0, 90.0, 180.0), speed=None, froude=None, stations=21,
-          points=20, mass_per_length=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32):
+          points=20, mass_per_length=None, vcg=0.0, g=9.80665, rho=1025.0, min_panels=32, hull_format="auto", waterline_z=None,
+          component=None):
     """Vertical wave shear force and bending moment along the hull by STF strip theory (Salvesen, Tuck & Faltinsen 1970,
     sec. 6; docs/theory/strip_theory.md "Loads"), and the still-water loads, as an xarray.Dataset over (omega,
     heading, x).
 
     Hull (offsets_table, wigley or parametric), omega [rad/s] (wave frequencies), headings_deg [deg] (0 = head
-    seas), speed [m/s] or froude [-], vcg [m], g [m/s^2], rho [kg/m^3], min_panels [-] as in motions().
+    seas), speed [m/s] or froude [-], vcg [m], g [m/s^2], rho [kg/m^3], min_panels [-], hull_format, waterline_z [m],
+    component as in motions().
     mass_per_length: the mass per unit length [kg/m] at each hull station (None: rho S(x), weight = buoyancy at every
     station); its mass must equal the displacement and its LCG the LCB within 0.5 % (of L for LCG), else
     nami.InvalidArgument; fukuda_weights() makes one from Fukuda's Table 2 description. The motions use its mass
@@ -206,10 +241,12 @@ def loads(offsets_table=None, *, wigley=None, parametric=None, omega, headings_d
     import numpy as np
     import xarray as xr
 
-    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric)
+    hull_file = _hull_file_args(hull_format, waterline_z, component)
+    omega, headings_deg, heading, speed = _strip_inputs(offsets_table, wigley, omega, headings_deg, speed, froude, g, rho, parametric,
+                                                        hull_file)
     mass = None if mass_per_length is None else np.asarray(mass_per_length, dtype=float)
     if offsets_table is not None:
-        r = _compiled.offsets_table_loads(str(offsets_table), omega, heading, speed, float(vcg), g, rho, int(min_panels), mass)
+        r = _compiled.offsets_table_loads(str(offsets_table), omega, heading, speed, float(vcg), g, rho, int(min_panels), mass, *hull_file)
     elif parametric is not None:
         r = _compiled.parametric_loads(dict(parametric), omega, heading, speed, float(vcg), g, rho, int(min_panels), mass)
     else:
@@ -276,4 +313,4 @@ def fukuda_weights(station_x, *, total_mass, length, after_weight, fore_weight, 
                                             float(after_moment), float(fore_moment), float(after_second), float(fore_second))
 
 
-__all__ = ["section", "hydrostatics", "motions", "loads", "parametric_hull", "fukuda_weights", "lewis_offsets", "lewis_heave_added_mass_infinite", "ursell_semicircle", "read_section_offsets"]
+__all__ = ["section", "read_hull", "hydrostatics", "motions", "loads", "parametric_hull", "fukuda_weights", "lewis_offsets", "lewis_heave_added_mass_infinite", "ursell_semicircle", "read_section_offsets"]

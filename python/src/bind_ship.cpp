@@ -2,11 +2,13 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <cmath>
 #include <complex>
 
 #include "common.hpp"
 #include "nami/core/environment.hpp"
 #include "nami/core/error.hpp"
+#include "nami/io/hull_file.hpp"
 #include "nami/io/section_offsets.hpp"
 #include "nami/ship/hull.hpp"
 #include "nami/ship/parametric_hull.hpp"
@@ -58,6 +60,15 @@ nb::dict sweep(nb::handle y, nb::handle z, nb::handle omega, double g, double rh
   out["attrs"] = attrs;
   return out;
 }
+// A hull file (nami.ship.read_hull): format "auto" | "csv" | "pdstrip" | "ghs", waterline_z [m] NaN for the default.
+io::HullFile hull_file(const std::string& path, const std::string& format, double waterline_z, const std::string& component) {
+  io::HullFileOptions options;
+  options.format = io::hull_format_from_string(format);
+  options.waterline_z = waterline_z;
+  options.component = component;
+  return io::read_hull_file(path, options);
+}
+
 nb::dict hydrostatics_dict(const Hull& hull, double rho) {
   const auto h = hull_hydrostatics(hull, rho);
   nb::dict d;
@@ -228,6 +239,23 @@ void bind_ship(nb::module_& m) {
       "Ursell's (1949) multipole solution of the semicircle of radius a [m] at omega [rad/s], deep water: A33, A22 [kg/m], "
       "B33, B22 [kg/s/m] per unit length.");
   m.def(
+      "read_hull",
+      [](const std::string& path, const std::string& format, double waterline_z, const std::string& component, double rho) {
+        const auto file = hull_file(path, format, waterline_z, component);
+        nb::list sections;
+        for (const auto& s : file.hull.sections) sections.append(offsets_tuple(s));
+        nb::dict d;
+        d["station_x_m"] = to_numpy(file.hull.x);
+        d["sections"] = sections;
+        d["format"] = std::string(io::to_string(file.format));
+        d["waterline_z_m"] = file.waterline_z;
+        d["description"] = file.description;
+        d["hydrostatics"] = hydrostatics_dict(file.hull, rho);
+        return d;
+      },
+      "path"_a, "format"_a = "auto", "waterline_z"_a = std::nan(""), "component"_a = "", "rho"_a = sea_water_density,
+      "A hull file (nami's CSV, PDStrip's section offsets, GHS .gf) as stations and offsets (see nami.ship.read_hull): dict.");
+  m.def(
       "wigley_hydrostatics",
       [](double length, double beam, double draft, int stations, int points, double rho) {
         return hydrostatics_dict(wigley_hull(length, beam, draft, stations, points), rho);
@@ -236,8 +264,10 @@ void bind_ship(nb::module_& m) {
       "Hydrostatics of the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2): dict with the unit in every key.");
   m.def(
       "offsets_table_hydrostatics",
-      [](const std::string& path, double rho) { return hydrostatics_dict(io::read_hull_offsets(path), rho); }, "path"_a,
-      "rho"_a = sea_water_density,
+      [](const std::string& path, double rho, const std::string& format, double waterline_z, const std::string& component) {
+        return hydrostatics_dict(hull_file(path, format, waterline_z, component).hull, rho);
+      },
+      "path"_a, "rho"_a = sea_water_density, "format"_a = "auto", "waterline_z"_a = std::nan(""), "component"_a = "",
       "Hydrostatics of the hull in an offsets table (header `x [m],z [m],y [m]`, stations keel to waterline): dict with the "
       "unit in every key.");
   m.def(
@@ -252,10 +282,12 @@ void bind_ship(nb::module_& m) {
   m.def(
       "offsets_table_motions",
       [](const std::string& path, nb::handle omega, nb::handle heading, double speed, double gyradius, double vcg, double g, double rho,
-         int min_panels, int threads) {
-        return strip_motions(io::read_hull_offsets(path), omega, heading, speed, gyradius, vcg, g, rho, min_panels, threads);
+         int min_panels, int threads, const std::string& format, double waterline_z, const std::string& component) {
+        return strip_motions(hull_file(path, format, waterline_z, component).hull, omega, heading, speed, gyradius, vcg, g, rho, min_panels,
+                             threads);
       },
-      "path"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "threads"_a = 0,
+      "path"_a, "omega"_a, "heading"_a, "speed"_a, "gyradius"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "threads"_a = 0, "format"_a = "auto",
+      "waterline_z"_a = std::nan(""), "component"_a = "",
       "STF strip theory for the hull in an offsets table: dict of arrays [omega][heading] (see nami.ship.motions).");
   m.def(
       "wigley_loads",
@@ -268,8 +300,11 @@ void bind_ship(nb::module_& m) {
   m.def(
       "offsets_table_loads",
       [](const std::string& path, nb::handle omega, nb::handle heading, double speed, double vcg, double g, double rho, int min_panels,
-         nb::handle mass) { return strip_loads(io::read_hull_offsets(path), omega, heading, speed, vcg, g, rho, min_panels, mass); },
-      "path"_a, "omega"_a, "heading"_a, "speed"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "mass_per_length"_a.none(),
+         nb::handle mass, const std::string& format, double waterline_z, const std::string& component) {
+        return strip_loads(hull_file(path, format, waterline_z, component).hull, omega, heading, speed, vcg, g, rho, min_panels, mass);
+      },
+      "path"_a, "omega"_a, "heading"_a, "speed"_a, "vcg"_a, "g"_a, "rho"_a, "min_panels"_a, "mass_per_length"_a.none(), "format"_a = "auto",
+      "waterline_z"_a = std::nan(""), "component"_a = "",
       "Wave and still-water loads along the hull of an offsets table (see nami.ship.loads).");
   m.def(
       "parametric_hull",
