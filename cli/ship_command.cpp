@@ -1,5 +1,5 @@
 // nami ship: ship hydrodynamics.
-//   nami ship section ...   one 2-D section of any shape (offsets CSV or a Lewis form) in deep water by Frank's
+//   nami ship section ...   one 2-D section of any shape (offsets CSV or a Lewis form) in deep or finite depth by Frank's
 //                           close-fit method: added mass, damping, exciting forces per unit length in
 //                           capytaine's layout (dofs Sway, Heave, Roll); text, JSON, CSV or NetCDF
 //   nami ship hydrostatics  a hull (offsets table, the Wigley hull or a parametric hull from L, B, T, Cb, Cw, Cm,
@@ -135,7 +135,7 @@ std::vector<Variable> section_variables(const ship::SectionDataset& ds) {
   const std::vector<std::string> exc = {"omega", "wave_direction", "influenced_dof", "complex"};
   const std::string force_units = "N/m per m (Sway, Heave); N m/m per m (Roll)";
   return {
-      {"wavenumber", "rad/m", "deep-water wavenumber K = omega^2 / g", {"omega"}, ds.wavenumber},
+      {"wavenumber", "rad/m", "K = omega^2 / g (in finite depth the waves' k0 solves k0 tanh k0 h = K)", {"omega"}, ds.wavenumber},
       {"added_mass", "kg/m, kg m/m, kg m^2/m", "A_ij per unit length: force on influenced_dof i from acceleration of radiating_dof j", rad, ds.added_mass},
       {"radiation_damping", "kg/s/m, kg m/s/m, kg m^2/s/m", "B_ij per unit length", rad, ds.radiation_damping},
       {"excitation_force", force_units, "per unit incident wave amplitude: Froude-Krylov + diffraction (pressure integration)", exc,
@@ -147,7 +147,7 @@ std::vector<Variable> section_variables(const ship::SectionDataset& ds) {
 }
 
 std::map<std::string, std::string> section_attributes(const ship::SectionDataset& ds) {
-  return {{"title", "nami ship section: 2-D section by Frank's close-fit method (deep water), per unit length"},
+  return {{"title", "nami ship section: 2-D section by Frank's close-fit method (deep water or finite depth: depth_m), per unit length"},
           {"convention", "complex amplitudes X of x(t) = Re{X exp(-i omega t)} (capytaine); complex dimension = (re, im)"},
           {"frame", "y horizontal to port, z up, origin on the still water line in the centre plane; Roll right-handed about x "
                     "(port side up) through (0, reference_z); wave_direction +pi/2 travels to +y"},
@@ -166,10 +166,10 @@ DatasetAxes section_axes(const ship::SectionDataset& ds) { return {ds.omega, ds.
 
 std::string to_csv(const ship::SectionDataset& ds) {
   std::string text = fmt::format(
-      "# nami ship section: half beam {} m, draft {} m, area {} m^2, deep water, per unit length; {} panels.\n"
+      "# nami ship section: half beam {} m, draft {} m, area {} m^2, depth {} m, per unit length; {} panels.\n"
       "# Units: A [kg/m, kg m/m, kg m^2/m], B [kg/s/m ...], F [N/m or N m/m per m of wave amplitude]; dofs 1 Sway, 2 Heave, 3 Roll;\n"
       "# phases in capytaine's Re{{X exp(-i omega t)}} [deg]; beta90 travels to +y (from starboard), beta-90 to -y.\n",
-      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels);
+      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.environment.depth, ds.panels);
   std::string header = "omega_rad_s,k_rad_m";
   const int idx[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 2}};
   for (const auto& ij : idx) header += fmt::format(",A{}{}", ij[0] + 1, ij[1] + 1);
@@ -194,9 +194,9 @@ std::string to_csv(const ship::SectionDataset& ds) {
 
 std::string to_text(const ship::SectionDataset& ds) {
   std::string text = fmt::format(
-      "2-D section by Frank's close-fit method, deep water: half beam {} m, draft {} m, area {:.6g} m^2, {} panels, g = {} m/s^2, "
+      "2-D section by Frank's close-fit method, depth {} m: half beam {} m, draft {} m, area {:.6g} m^2, {} panels, g = {} m/s^2, "
       "rho = {} kg/m^3\nper unit length; roll axis at z = {} m; irregular frequencies {}; Re{{X exp(-i omega t)}}\n\n",
-      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels, ds.environment.g, ds.environment.rho, ds.options.reference_z,
+      ds.environment.depth, ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels, ds.environment.g, ds.environment.rho, ds.options.reference_z,
       ds.options.remove_irregular_frequencies ? "removed" : "NOT removed");
   text += fmt::format("{:>8} {:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "omega", "K", "A22", "A33", "A44", "B22", "B33",
                       "B44", "|F2|", "|F3|");
@@ -493,7 +493,7 @@ constexpr const char* parametric_help =
 
 void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
   using namespace ship_command;
-  auto* ship = root.add_subcommand("ship", "Ship hydrodynamics: 2-D sections of any shape (Frank 1967 close-fit method, deep water), hull "
+  auto* ship = root.add_subcommand("ship", "Ship hydrodynamics: 2-D sections of any shape (Frank 1967 close-fit method, deep or finite depth), hull "
                                            "hydrostatics, heave and pitch by strip theory (Salvesen, Tuck & Faltinsen 1970).");
   ship->require_subcommand(1);
   auto o = std::make_shared<SectionCommandOptions>();
@@ -507,7 +507,8 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
                   "SECTION.csv: header `y [m],z [m]`, the starboard half as half-breadths y >= 0 [m] from the keel (y = 0) to the "
                   "waterline (z = 0), z <= 0 [m]");
   app->add_option("--lewis", o->lewis, "B,T,SIGMA: a Lewis form of beam B [m], draft T [m] and area coefficient sigma [-] instead of --offsets");
-  app->add_option("--depth", o->depth, "water depth [m] or inf (deep water; finite depth is not supported yet)")->capture_default_str();
+  app->add_option("--depth", o->depth, "water depth h [m] > the section's draft, or inf (deep water); finite depth: the Green function of John (1950) in "
+                  "2-D, the incident wave of k0 tanh k0 h = K")->capture_default_str();
   app->add_option("--omega", o->omega_grid, "angular frequencies [rad/s]: start:stop:step or a,b,c");
   app->add_option("--freq-hz", o->freq_grid, "frequencies [Hz]: start:stop:step or a,b,c");
   app->add_option("--g", o->g, "gravity [m/s^2]")->capture_default_str();

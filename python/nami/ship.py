@@ -26,8 +26,8 @@ def section(offsets=None, *, y=None, z=None, lewis=None, omega, depth=math.inf, 
     half-breadths y >= 0 [m] at heights z <= 0 [m] from the keel (y = 0) to the waterline (z = 0), the starboard
     half; `lewis` = (B [m], T [m], sigma [-]), a Lewis form.
 
-    omega: angular frequencies [rad/s] > 0. depth: water depth [m], math.inf only (finite depth is not supported
-    yet: InvalidArgument). g [m/s^2], rho [kg/m^3]. min_panels: panels on the half contour at least [-].
+    omega: angular frequencies [rad/s] > 0. depth: water depth h [m] > the draft, or math.inf (deep water); in finite
+    depth the Green function of John (1950) in 2-D and the incident wave of k0 tanh(k0 h) = omega^2 / g. g [m/s^2], rho [kg/m^3]. min_panels: panels on the half contour at least [-].
     quadrature_points: Gauss points per panel for the wave term [-]. reference_z: height of the roll axis above the
     still water line [m]. remove_irregular_frequencies: the extended boundary condition (interior points).
 

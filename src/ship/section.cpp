@@ -15,9 +15,11 @@
 #include "hydro/detail/edge_basis.hpp"
 #include "nami/core/check.hpp"
 #include "nami/core/error.hpp"
+#include "ship/detail/finite_depth_section_green.hpp"
 #include "ship/detail/green_function_2d.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/complex.hpp"
+#include "nami/waves/dispersion.hpp"
 
 namespace nami::ship {
 
@@ -223,9 +225,17 @@ struct SectionSolver::Impl {
     }
   }
 
+  // The correction of the Green function for the finite depth at K (none in deep water or at K = inf).
+  [[nodiscard]] std::optional<detail::FiniteDepthCorrection> finite_depth(double K) const {
+    if (environment.is_deep() || !std::isfinite(K)) return std::nullopt;
+    return detail::FiniteDepthCorrection(K, environment.depth);
+  }
+
   // The influence coefficients of panel j at row point i for K (inf: phi = 0 on z = 0): D (dG/dn_q, with pi on the
   // diagonal) and S (G), the Rankine parts from the tables and the wave part W by Gauss-Legendre on the panel.
-  void entry(Eigen::Index i, Eigen::Index j, const detail::WaveNumber* K, const hydro::detail::GaussRule& gauss, Complex& d, Complex& s) const {
+  // `depth`: the finite-depth correction of the Green function at this K (nullptr in deep water).
+  void entry(Eigen::Index i, Eigen::Index j, const detail::WaveNumber* K, const hydro::detail::GaussRule& gauss, Complex& d, Complex& s,
+             const detail::FiniteDepthCorrection* depth = nullptr) const {
     const auto [py, pz] = row_point(i);
     const detail::SectionPanel& q = panels[static_cast<std::size_t>(j)];
     const double sign = K ? 1.0 : -1.0;  // G = ln r + ln r' + W, or ln r - ln r' at K = inf
@@ -240,6 +250,16 @@ struct SectionSolver::Impl {
         s += w * W.value;
         d += w * (W.dy_q * q.ny + W.dz_q * q.nz);
       }
+      if (depth) {  // the correction is smooth (away from the sea bed): two Gauss points
+        const auto& two = hydro::detail::gauss_legendre(2);
+        for (std::size_t g = 0; g < two.x.size(); ++g) {
+          const double t = 0.5 * (1.0 + two.x[g]);
+          const auto D = (*depth)(py, pz, q.ay + t * (q.by - q.ay), q.az + t * (q.bz - q.az));
+          const double w = 0.5 * two.w[g] * q.length;
+          s += w * D.value;
+          d += w * (D.dy_q * q.ny + D.dz_q * q.nz);
+        }
+      }
     }
     if (i == j) d += pi;
   }
@@ -252,6 +272,7 @@ struct SectionSolver::Impl {
     D.setZero(n + m, n);
     S.setZero(n + m, n);
     const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
+    const std::optional<detail::FiniteDepthCorrection> depth = finite_depth(K);
     // The section is symmetric: rows of the starboard half are computed, the port rows are their mirror images,
     // D(i', j') = D(i, j) with j' = n - 1 - j.
     auto mirror_row = [n, m](Eigen::Index i) { return i < n ? n - 1 - i : n + (m - 1 - (i - n)); };
@@ -260,7 +281,7 @@ struct SectionSolver::Impl {
       const Eigen::Index im = mirror_row(i);
       for (Eigen::Index j = 0; j < n; ++j) {
         Complex d, s;
-        entry(i, j, wave ? &*wave : nullptr, gauss, d, s);
+        entry(i, j, wave ? &*wave : nullptr, gauss, d, s, depth ? &*depth : nullptr);
         D(i, j) = d;
         S(i, j) = s;
         D(im, n - 1 - j) = d;
@@ -370,7 +391,7 @@ struct SectionSolver::Impl {
     const detail::WaveNumber wave(K);
     const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
     Eigen::MatrixXcd D(rows_half, half), S(rows_half, half);
-    const bool series = options.low_frequency_series && K > 0.0 && K <= heave_series().k_max;
+    const bool series = options.low_frequency_series && environment.is_deep() && K > 0.0 && K <= heave_series().k_max;
     if (series) {
       // Rankine parts of both columns, then sum_m K^m (u_m + v_m ln K).
       const HeaveSeries& hs = heave_series();
@@ -403,12 +424,13 @@ struct SectionSolver::Impl {
           S(r, j) += ssum;
         }
     } else {
+      const std::optional<detail::FiniteDepthCorrection> depth = finite_depth(K);
       for (Eigen::Index r = 0; r < rows_half; ++r) {
         const Eigen::Index i = r < half ? r : n + (r - half);
         for (Eigen::Index j = 0; j < half; ++j) {
           Complex d1, s1, d2, s2;
-          entry(i, j, &wave, gauss, d1, s1);
-          entry(i, n - 1 - j, &wave, gauss, d2, s2);
+          entry(i, j, &wave, gauss, d1, s1, depth ? &*depth : nullptr);
+          entry(i, n - 1 - j, &wave, gauss, d2, s2, depth ? &*depth : nullptr);
           D(r, j) = d1 + d2;
           S(r, j) = s1 + s2;
         }
@@ -441,8 +463,9 @@ struct SectionSolver::Impl {
 SectionSolver::SectionSolver(const SectionOffsets& offsets, const Environment& environment, const SectionOptions& options) {
   offsets.validate();
   environment.validate();
-  if (!environment.is_deep())
-    check::fail("depth", "m", "+inf: the section solver is deep-water only (finite depth is not supported yet)", environment.depth);
+  if (!environment.is_deep() && !(environment.depth > offsets.draft()))
+    check::fail("depth", "m", "> the section's draft " + check::format_number(offsets.draft()) + " m (the keel above the sea bed), or inf",
+                environment.depth);
   std::string why;
   if (!options.IsValid(&why)) throw InvalidArgument(why);
   auto impl = std::make_shared<Impl>();
@@ -498,6 +521,10 @@ SectionResult SectionSolver::solve(double omega) const {
   const double g = im.environment.g, rho = im.environment.rho;
   const double K = omega * omega / g;
   const auto n = static_cast<Eigen::Index>(im.panels.size());
+  // The incident wave's wavenumber k0 (k0 tanh k0 h = K; K in deep water) and its depth profile
+  // cosh k0 (z + h) / cosh k0 h = e^{k0 z} (1 + e^{-2 k0 (z + h)}) / (1 + e^{-2 k0 h}) with its vertical derivative factor.
+  const bool deep = im.environment.is_deep();
+  const double h = im.environment.depth, k0 = deep ? K : waves::wavenumber(omega, h, g);
   // Right-hand sides: three radiation problems (unit velocity) and two diffraction problems (unit wave).
   Eigen::MatrixXcd V(n, 5);
   Eigen::MatrixXcd incident(n, 2), incident_normal(n, 2);
@@ -506,9 +533,11 @@ SectionResult SectionSolver::solve(double omega) const {
     for (int dof = 0; dof < 3; ++dof) V(j, dof) = p.n[dof];
     for (int w = 0; w < 2; ++w) {
       const double dir = w == 0 ? 1.0 : -1.0;  // beta = +pi/2 travels to +y
-      const Complex phi0 = -I * g / omega * std::exp(Complex(K * p.mz, dir * K * p.my));
+      const double profile = deep ? 1.0 : (1.0 + std::exp(-2.0 * k0 * (p.mz + h))) / (1.0 + std::exp(-2.0 * k0 * h));
+      const double slope = deep ? 1.0 : std::tanh(k0 * (p.mz + h));  // (d/dz cosh k0 (z + h)) / (k0 cosh k0 (z + h))
+      const Complex phi0 = -I * g / omega * profile * std::exp(Complex(k0 * p.mz, dir * k0 * p.my));
       incident(j, w) = phi0;
-      incident_normal(j, w) = phi0 * K * (I * dir * p.ny + p.nz);
+      incident_normal(j, w) = phi0 * k0 * (I * dir * p.ny + slope * p.nz);
       V(j, 3 + w) = -incident_normal(j, w);
     }
   }
@@ -565,6 +594,9 @@ HeaveCoefficients SectionSolver::heave_radiation(double omega) const {
 
 Matrix3 SectionSolver::infinite_frequency_added_mass() const {
   const auto& im = *impl_;
+  if (!im.environment.is_deep())
+    check::fail("depth", "m", "inf for the infinite-frequency added mass (its Green function with the sea bed's images is not implemented)",
+                im.environment.depth);
   const auto n = static_cast<Eigen::Index>(im.panels.size());
   Eigen::MatrixXcd V(n, 3);
   for (Eigen::Index j = 0; j < n; ++j)

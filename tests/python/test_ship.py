@@ -48,7 +48,7 @@ def test_lewis_and_bad_input():
     with pytest.raises(nami.InvalidArgument, match="sigma"):
         ship.lewis_offsets(20.0, 10.0, 0.2)
     with pytest.raises(ValueError, match="depth"):
-        ship.section(y=y, z=z, omega=[1.0], depth=50.0)
+        ship.section(y=y, z=z, omega=[1.0], depth=7.0)  # the keel (8 m) below the sea bed
     with pytest.raises(nami.InvalidArgument, match="omega"):
         ship.section(y=y, z=z, omega=[float("nan")])
     with pytest.raises(nami.InvalidArgument):
@@ -85,7 +85,7 @@ def test_cli_help_and_errors(tmp_path):
     assert h.returncode == 0
     for fragment in ["--offsets", "y [m],z [m]", "--omega", "[rad/s]", "--rho", "[kg/m^3]", "--depth", "netcdf"]:
         assert fragment in h.stdout
-    r = run("ship", "section", "--lewis", "20,8,0.9", "--depth", "40", "--omega", "1")
+    r = run("ship", "section", "--lewis", "20,8,0.9", "--depth", "6", "--omega", "1")  # the keel below the sea bed
     assert r.returncode == 2 and "depth" in r.stderr
     r = run("ship", "section", "--lewis", "20,8,0.9", "--omega", "nan")
     assert r.returncode == 2

@@ -1,4 +1,5 @@
-// Linear hydrodynamics of a 2-D ship section of any (symmetric) shape in deep water by the close-fit source
+// Linear hydrodynamics of a 2-D ship section of any (symmetric) shape in deep water or finite depth (the Green function
+// of ship/detail/finite_depth_section_green.hpp) by the close-fit source
 // method of Frank (1967) in its Green's-theorem (potential) form, with the irregular frequencies removed by
 // the extended boundary condition of Ogilvie & Shin (1978) (docs/theory/ship.md).
 //
@@ -98,7 +99,9 @@ struct HeaveCoefficients {
 
 class SectionSolver {
  public:
-  /// InvalidArgument for bad offsets or options, a finite depth (not supported yet), or NaN in the environment.
+  /// InvalidArgument for bad offsets or options, a depth [m] not greater than the draft, or NaN in the environment.
+  /// In finite depth the incident wave has the wavenumber k0 of k0 tanh(k0 h) = omega^2 / g and heave_radiation()
+  /// does not use the low-frequency series; infinite_frequency_added_mass() is deep-water only.
   SectionSolver(const SectionOffsets& offsets, const Environment& environment, const SectionOptions& options = {});
   /// omega [rad/s] > 0 finite.
   [[nodiscard]] SectionResult solve(double omega) const;

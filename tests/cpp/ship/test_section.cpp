@@ -234,7 +234,7 @@ TEST(Section, HeaveRadiationIsTheWholeSolvesHeave) {
 
 TEST(Section, InvalidInput) {
   const auto off = semicircle_offsets(1.0, 8);
-  EXPECT_THROW(SectionSolver(off, nami::Environment{9.81, 1025.0, 50.0}), nami::InvalidArgument);  // finite depth: not yet
+  EXPECT_THROW(SectionSolver(off, nami::Environment{9.81, 1025.0, 0.5}), nami::InvalidArgument);  // the keel below the sea bed
   EXPECT_THROW(SectionSolver(off, nami::Environment{std::nan(""), 1025.0, nami::infinite_depth}), nami::InvalidArgument);
   const SectionSolver solver(off, deep);
   EXPECT_THROW((void)solver.solve(std::nan("")), nami::InvalidArgument);
