@@ -98,17 +98,19 @@ TEST(FiniteDepthSection, RectangleMatchesRegionMatching) {
 #ifdef NAMI_SANITIZE_BUILD
   expect_rectangle_matches_region_matching(1.0, 0.5, 1.0, 1.0, 5e-3);
 #else
-  for (double kb : {0.5, 1.0, 2.0}) expect_rectangle_matches_region_matching(1.0, 0.5, 1.0, kb, 5e-3);  // gap h - d = d
-  expect_rectangle_matches_region_matching(1.0, 0.5, 2.5, 1.0, 5e-3);
+  // 48 panels on the half contour: within 0.4 % for k0 b <= 2 (bench/ship_section_finite_depth.py: the whole table of
+  // gaps and frequencies, second-order convergence to < 0.3 % at 96 panels).
+  expect_rectangle_matches_region_matching(1.0, 0.5, 1.0, 1.0, 5e-3);  // gap h - d = d
+  expect_rectangle_matches_region_matching(1.0, 0.5, 2.5, 2.0, 5e-3);  // gap 4 d
 #endif
 }
 
 TEST(FiniteDepthSection, DeepWaterLimitAndErrors) {
   // In deep enough water the finite-depth solution tends to the deep-water one (algebraically in d/h for the added
   // mass, see test_section.cpp; here h = 40 d).
-  const auto off = semicircle_offsets(1.0, 24);
+  const auto off = semicircle_offsets(1.0, 16);
   SectionOptions options;
-  options.min_panels = 32;
+  options.min_panels = 16;  // the same discretization on both sides: the difference is the depth's
   const double omega = std::sqrt(9.81);  // Ka = 1
   const auto deep = SectionSolver(off, nami::Environment{9.81, 1025.0, nami::infinite_depth}, options).solve(omega);
   const auto fd = SectionSolver(off, nami::Environment{9.81, 1025.0, 40.0}, options).solve(omega);
