@@ -26,6 +26,8 @@ namespace pdstrip_geometry {
 // PDStrip's tolerance on the waterline (pdstrip.f90 checks |z_last - zwl| > 0.001), also used for the mirror symmetry of
 // sections given on both sides [m].
 constexpr double waterline_tolerance = 1e-3;
+// The largest repeat count r*c read: the longest record (2 nk values, nk <= 100000), so that no input expands beyond it.
+constexpr int max_repeat = 200000;
 
 struct Token {
   std::string text;
@@ -69,8 +71,9 @@ class ListDirectedReader {
       if (star != std::string::npos) {
         int repeat = 0;
         const auto [end, ec] = std::from_chars(current.data(), current.data() + star, repeat);
-        if (ec != std::errc() || end != current.data() + star || repeat < 1 || star + 1 == current.size())
-          throw IoError(source_ + ":" + std::to_string(index + 1) + ": `" + current + "` is not a repeat count r*c (r >= 1, c a value)");
+        if (ec != std::errc() || end != current.data() + star || repeat < 1 || repeat > max_repeat || star + 1 == current.size())
+          throw IoError(source_ + ":" + std::to_string(index + 1) + ": `" + current + "` is not a repeat count r*c (1 <= r <= " +
+                        std::to_string(max_repeat) + ", c a value)");
         for (int k = 0; k < repeat; ++k) pending_.push_back({current.substr(star + 1), index + 1});
       } else {
         pending_.push_back({current, index + 1});

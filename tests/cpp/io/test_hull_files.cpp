@@ -123,6 +123,7 @@ TEST(PdstripGeometry, MalformedInputNamesTheLine) {
   EXPECT_TRUE(throws_with<IoError>([&] { parse_pdstrip_geometry(good_head + "0 1 1 /\n", "slash.geo"); }, {"slash.geo:6:", "`/` ends the record"}));
   EXPECT_TRUE(throws_with<IoError>([&] { parse_pdstrip_geometry(good_head + "0 1 1 0 0 nan\n", "nan.geo"); }, {"nan.geo:6:", "finite", "`nan`"}));
   EXPECT_TRUE(throws_with<IoError>([&] { parse_pdstrip_geometry(good_head + "0 2*\n", "null.geo"); }, {"null.geo:6:", "repeat count"}));
+  EXPECT_TRUE(throws_with<IoError>([&] { parse_pdstrip_geometry(good_head + "999999999*1\n", "huge.geo"); }, {"huge.geo:6:", "repeat count"}));
   // Geometry nami cannot take: InvalidArgument naming the line and the section.
   EXPECT_TRUE(throws_with<InvalidArgument>([] { parse_pdstrip_geometry("3 T 1.0\n0 3 1 2\n0 1 1\n0 0 1\n", "gap.geo"); },
                                            {"gap.geo:2:", "section 1", "ngap = 1"}));
