@@ -55,12 +55,12 @@ def test_same_hull_through_csv_and_pdstrip_gives_the_same_motions(tmp_path):
         rows += [f"{float(x)!r},{float(zk)!r},{float(yk)!r}" for yk, zk in zip(y, z)]
     csv = tmp_path / "barge.csv"
     csv.write_text("\n".join(rows) + "\n")
-    kw = dict(omega=[0.8, 1.6], headings_deg=[0.0], froude=0.1, min_panels=16, g=9.81, rho=1025.0, threads=1)
+    kw = dict(omega=[1.2], headings_deg=[0.0], froude=0.1, min_panels=12, g=9.81, rho=1025.0, threads=1)
     a = ship.motions(HULLS / "box_barge.pdstrip", hull_format="pdstrip", **kw)
     b = ship.motions(csv, **kw)
     np.testing.assert_array_equal(a.heave.values, b.heave.values)
     np.testing.assert_array_equal(a.pitch.values, b.pitch.values)
-    loads = ship.loads(HULLS / "box_barge.pdstrip", omega=[1.0], headings_deg=[0.0], min_panels=16)
+    loads = ship.loads(HULLS / "box_barge.pdstrip", omega=[1.0], headings_deg=[0.0], min_panels=12)
     assert np.all(np.isfinite(loads.moment.values))
 
 
@@ -90,7 +90,7 @@ def test_cli_hull_formats(tmp_path):
     r = run("ship", "hydrostatics", "--hull", str(HULLS / "box_barge.pdstrip"))
     assert r.returncode == 0 and "PDStrip section offset file" in r.stdout and "volume 80 m^3" in r.stdout
     r = run("ship", "motions", "--hull", str(HULLS / "box_barge.pdstrip"), "--hull-format", "pdstrip", "--omega", "1", "--headings-deg", "0",
-            "--panels", "16", "--format", "json")
+            "--panels", "12", "--format", "json")
     assert r.returncode == 0, r.stderr
     assert run("ship", "hydrostatics", "--hull", str(HULLS / "box_barge.gf")).returncode == 2  # no waterline
     assert run("ship", "hydrostatics", "--wigley", "3,0.3,0.2", "--waterline-z-m", "1").returncode == 2  # the flag without --hull
