@@ -1,5 +1,5 @@
 // nami ship: ship hydrodynamics.
-//   nami ship section ...   one 2-D section of any shape (offsets CSV or a Lewis form) in deep water by Frank's
+//   nami ship section ...   one 2-D section of any shape (offsets CSV or a Lewis form) in deep or finite depth by Frank's
 //                           close-fit method: added mass, damping, exciting forces per unit length in
 //                           capytaine's layout (dofs Sway, Heave, Roll); text, JSON, CSV or NetCDF
 //   nami ship hydrostatics  a hull (offsets table, the Wigley hull or a parametric hull from L, B, T, Cb, Cw, Cm,
@@ -20,6 +20,7 @@
 #include "nami/core/check.hpp"
 #include "nami/core/constants.hpp"
 #include "nami/core/grid.hpp"
+#include "nami/io/hull_file.hpp"
 #include "nami/io/rao_file.hpp"
 #include "nami/io/section_offsets.hpp"
 #include "nami/response/transfer_function.hpp"
@@ -134,7 +135,7 @@ std::vector<Variable> section_variables(const ship::SectionDataset& ds) {
   const std::vector<std::string> exc = {"omega", "wave_direction", "influenced_dof", "complex"};
   const std::string force_units = "N/m per m (Sway, Heave); N m/m per m (Roll)";
   return {
-      {"wavenumber", "rad/m", "deep-water wavenumber K = omega^2 / g", {"omega"}, ds.wavenumber},
+      {"wavenumber", "rad/m", "K = omega^2 / g (in finite depth the waves' k0 solves k0 tanh k0 h = K)", {"omega"}, ds.wavenumber},
       {"added_mass", "kg/m, kg m/m, kg m^2/m", "A_ij per unit length: force on influenced_dof i from acceleration of radiating_dof j", rad, ds.added_mass},
       {"radiation_damping", "kg/s/m, kg m/s/m, kg m^2/s/m", "B_ij per unit length", rad, ds.radiation_damping},
       {"excitation_force", force_units, "per unit incident wave amplitude: Froude-Krylov + diffraction (pressure integration)", exc,
@@ -146,7 +147,7 @@ std::vector<Variable> section_variables(const ship::SectionDataset& ds) {
 }
 
 std::map<std::string, std::string> section_attributes(const ship::SectionDataset& ds) {
-  return {{"title", "nami ship section: 2-D section by Frank's close-fit method (deep water), per unit length"},
+  return {{"title", "nami ship section: 2-D section by Frank's close-fit method (deep water or finite depth: depth_m), per unit length"},
           {"convention", "complex amplitudes X of x(t) = Re{X exp(-i omega t)} (capytaine); complex dimension = (re, im)"},
           {"frame", "y horizontal to port, z up, origin on the still water line in the centre plane; Roll right-handed about x "
                     "(port side up) through (0, reference_z); wave_direction +pi/2 travels to +y"},
@@ -165,10 +166,10 @@ DatasetAxes section_axes(const ship::SectionDataset& ds) { return {ds.omega, ds.
 
 std::string to_csv(const ship::SectionDataset& ds) {
   std::string text = fmt::format(
-      "# nami ship section: half beam {} m, draft {} m, area {} m^2, deep water, per unit length; {} panels.\n"
+      "# nami ship section: half beam {} m, draft {} m, area {} m^2, depth {} m, per unit length; {} panels.\n"
       "# Units: A [kg/m, kg m/m, kg m^2/m], B [kg/s/m ...], F [N/m or N m/m per m of wave amplitude]; dofs 1 Sway, 2 Heave, 3 Roll;\n"
       "# phases in capytaine's Re{{X exp(-i omega t)}} [deg]; beta90 travels to +y (from starboard), beta-90 to -y.\n",
-      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels);
+      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.environment.depth, ds.panels);
   std::string header = "omega_rad_s,k_rad_m";
   const int idx[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 2}};
   for (const auto& ij : idx) header += fmt::format(",A{}{}", ij[0] + 1, ij[1] + 1);
@@ -193,9 +194,9 @@ std::string to_csv(const ship::SectionDataset& ds) {
 
 std::string to_text(const ship::SectionDataset& ds) {
   std::string text = fmt::format(
-      "2-D section by Frank's close-fit method, deep water: half beam {} m, draft {} m, area {:.6g} m^2, {} panels, g = {} m/s^2, "
+      "2-D section by Frank's close-fit method, depth {} m: half beam {} m, draft {} m, area {:.6g} m^2, {} panels, g = {} m/s^2, "
       "rho = {} kg/m^3\nper unit length; roll axis at z = {} m; irregular frequencies {}; Re{{X exp(-i omega t)}}\n\n",
-      ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels, ds.environment.g, ds.environment.rho, ds.options.reference_z,
+      ds.environment.depth, ds.offsets.half_beam(), ds.offsets.draft(), ds.offsets.area(), ds.panels, ds.environment.g, ds.environment.rho, ds.options.reference_z,
       ds.options.remove_irregular_frequencies ? "removed" : "NOT removed");
   text += fmt::format("{:>8} {:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "omega", "K", "A22", "A33", "A44", "B22", "B33",
                       "B44", "|F2|", "|F3|");
@@ -237,7 +238,41 @@ int run_section(const SectionCommandOptions& o) {
   return 0;
 }
 
+// --hull FILE --hull-format --waterline-z-m --ghs-component (nami's CSV offsets table, PDStrip's or GHS's geometry file).
+struct HullFileFlags {
+  std::string format = "auto", component;
+  std::optional<double> waterline_z;
+};
+
+// Reads --hull; without it, the file flags are an error (they would be silently ignored).
+io::HullFile read_hull_flags(const std::string& path, const HullFileFlags& f) {
+  io::HullFileOptions options;
+  options.format = io::hull_format_from_string(f.format);
+  if (f.waterline_z) options.waterline_z = check::finite(*f.waterline_z, "--waterline-z-m", "m");
+  options.component = f.component;
+  return io::read_hull_file(path, options);
+}
+
+void reject_unused_hull_flags(const std::string& path, const HullFileFlags& f) {
+  if (path.empty() && (f.format != "auto" || f.waterline_z || !f.component.empty()))
+    throw InvalidArgument("--hull-format, --waterline-z-m [m] and --ghs-component apply only to --hull FILE");
+}
+
+void add_hull_file_flags(CLI::App* app, HullFileFlags& f) {
+  app->add_option("--hull-format", f.format,
+                  "format of --hull: auto (by extension: .csv nami's offsets table, .gf GHS; otherwise PDStrip when the first "
+                  "record is `ns sym T`) | csv | pdstrip (PDStrip's section offset file, lengths in m, x forward, z up from its "
+                  "origin K) | ghs (GHS geometry file, feet, longitudinal aft)")
+      ->capture_default_str();
+  app->add_option("--waterline-z-m", f.waterline_z,
+                  "height of the still water line in the hull file's frame [m] (GHS: required, the vertical coordinate converted "
+                  "from feet; PDStrip: default the sections' last z, where PDStrip requires every section to end)");
+  app->add_option("--ghs-component", f.component,
+                  "GHS: the component whose shape is the hull (default: the only component of the only displacement part)");
+}
+
 struct HydrostaticsCommandOptions {
+  HullFileFlags file;
   std::string table, wigley, parametric;
   int stations = 41, points = 40;
   double rho = sea_water_density;
@@ -247,13 +282,15 @@ struct HydrostaticsCommandOptions {
 int run_hydrostatics(const HydrostaticsCommandOptions& o) {
   if (o.format != "text" && o.format != "json") check::fail("--format", "-", "text or json", o.format);
   if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
-    throw InvalidArgument("give exactly one of --offsets-table HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
+    throw InvalidArgument("give exactly one of --hull HULL (--offsets-table), --wigley L,B,T and --parametric L=..,B=..,...");
+  reject_unused_hull_flags(o.table, o.file);
   ship::Hull hull;
   std::string source;
   std::vector<std::string> kinds;
   if (!o.table.empty()) {
-    hull = io::read_hull_offsets(o.table);
-    source = o.table;
+    const auto file = read_hull_flags(o.table, o.file);
+    hull = file.hull;
+    source = file.description;
   } else if (!o.parametric.empty()) {
     const auto p = parametric_from_flag(o.parametric, o.stations, o.points, source);
     hull = p.hull;
@@ -297,6 +334,7 @@ int run_hydrostatics(const HydrostaticsCommandOptions& o) {
 }
 
 struct MotionsCommandOptions {
+  HullFileFlags file;
   std::string table, wigley, parametric, fukuda_weights;
   int stations = 21, points = 20;
   std::optional<double> speed, froude;
@@ -316,9 +354,11 @@ struct MotionsCommandOptions {
 ship::Hull motions_hull(const MotionsCommandOptions& o, std::string& source) {
   if (!o.table.empty() + !o.wigley.empty() + !o.parametric.empty() != 1)
     throw InvalidArgument("give exactly one of --hull HULL.csv, --wigley L,B,T and --parametric L=..,B=..,...");
+  reject_unused_hull_flags(o.table, o.file);
   if (!o.table.empty()) {
-    source = o.table;
-    return io::read_hull_offsets(o.table);
+    auto file = read_hull_flags(o.table, o.file);
+    source = file.description;
+    return std::move(file.hull);
   }
   if (!o.parametric.empty()) return parametric_from_flag(o.parametric, o.stations, o.points, source).hull;
   const auto v = parse_numbers(o.wigley, "--wigley", "m, m, m", "three numbers L,B,T");
@@ -453,7 +493,7 @@ constexpr const char* parametric_help =
 
 void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
   using namespace ship_command;
-  auto* ship = root.add_subcommand("ship", "Ship hydrodynamics: 2-D sections of any shape (Frank 1967 close-fit method, deep water), hull "
+  auto* ship = root.add_subcommand("ship", "Ship hydrodynamics: 2-D sections of any shape (Frank 1967 close-fit method, deep or finite depth), hull "
                                            "hydrostatics, heave and pitch by strip theory (Salvesen, Tuck & Faltinsen 1970).");
   ship->require_subcommand(1);
   auto o = std::make_shared<SectionCommandOptions>();
@@ -467,7 +507,8 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
                   "SECTION.csv: header `y [m],z [m]`, the starboard half as half-breadths y >= 0 [m] from the keel (y = 0) to the "
                   "waterline (z = 0), z <= 0 [m]");
   app->add_option("--lewis", o->lewis, "B,T,SIGMA: a Lewis form of beam B [m], draft T [m] and area coefficient sigma [-] instead of --offsets");
-  app->add_option("--depth", o->depth, "water depth [m] or inf (deep water; finite depth is not supported yet)")->capture_default_str();
+  app->add_option("--depth", o->depth, "water depth h [m] > the section's draft, or inf (deep water); finite depth: the Green function of John (1950) in "
+                  "2-D, the incident wave of k0 tanh k0 h = K")->capture_default_str();
   app->add_option("--omega", o->omega_grid, "angular frequencies [rad/s]: start:stop:step or a,b,c");
   app->add_option("--freq-hz", o->freq_grid, "frequencies [Hz]: start:stop:step or a,b,c");
   app->add_option("--g", o->g, "gravity [m/s^2]")->capture_default_str();
@@ -486,9 +527,11 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
       "Hydrostatics of a hull upright at the still water line, by integration over its stations (Simpson when equally spaced and "
       "odd in number): volume, displacement, LCB, KB, waterplane area, LCF, BM and KM (transverse), BM (longitudinal), block "
       "coefficient and the sectional areas. Frame: x forward, z up from the waterline, y to port.");
-  hyd->add_option("--offsets-table", hs->table,
-                  "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x), each from the keel (y = 0) to the "
-                  "waterline (z = 0); a station of zero half-breadths is a pointed end");
+  hyd->add_option("--hull,--offsets-table", hs->table,
+                  "HULL file: nami's CSV (header `x [m],z [m],y [m]`, rows grouped by station (increasing x), each from the keel "
+                  "(y = 0) to the waterline (z = 0); a station of zero half-breadths is a pointed end), PDStrip's section offset "
+                  "file or a GHS .gf (--hull-format)");
+  add_hull_file_flags(hyd, hs->file);
   hyd->add_option("--wigley", hs->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
   hyd->add_option("--parametric", hs->parametric, parametric_help);
   hyd->add_option("--stations", hs->stations, "stations of the Wigley or parametric hull [-], odd")->capture_default_str();
@@ -507,8 +550,10 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
       "hydrostatics, mass = displacement at x_G = LCB. Motions about the centre of gravity; pitch bow down positive; phases "
       "relative to the wave elevation at x_G, Re{X exp(-i omega t)}; heading 0 = head seas, 180 deg = following seas.");
   mot->add_option("--hull,--offsets-table", mo->table,
-                  "HULL.csv: header `x [m],z [m],y [m]`, rows grouped by station (increasing x, forward), each from the keel (y = 0) "
-                  "to the waterline (z = 0); a station of zero half-breadths is a pointed end");
+                  "HULL file: nami's CSV (header `x [m],z [m],y [m]`, rows grouped by station (increasing x, forward), each from the "
+                  "keel (y = 0) to the waterline (z = 0); a station of zero half-breadths is a pointed end), PDStrip's section "
+                  "offset file or a GHS .gf (--hull-format)");
+  add_hull_file_flags(mot, mo->file);
   mot->add_option("--wigley", mo->wigley, "L,B,T: the Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) of length L [m], beam B [m], draft T [m]");
   mot->add_option("--parametric", mo->parametric, parametric_help);
   mot->add_option("--stations", mo->stations, "stations of the Wigley or parametric hull [-], odd (4k + 1 for --fukuda-weights)")->capture_default_str();
