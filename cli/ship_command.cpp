@@ -522,7 +522,7 @@ void add_ship_command(CLI::App& root, std::vector<Command>& commands) {
   mot->add_option("--panels", mo->panels, "panels on each half section at least [-]")->capture_default_str();
   mot->add_option("--section-points-per-octave", mo->points_per_octave,
                   "the sections are solved on a grid of encounter frequencies log-spaced at this many points per octave and their "
-                  "a33, b33 interpolated (4-point Lagrange in ln omega_e; 4: within 3e-4 (a33) and 2e-3 (b33) of their largest "
+                  "a33, b33 interpolated (6-point Lagrange in ln omega_e; 3: within 2e-4 (a33) and 1e-3 (b33) of their largest "
                   "value) [-]; 0: one solve per distinct encounter frequency, or 2..64")
       ->capture_default_str();
   mot->add_option("--threads", mo->threads, "threads over the sections' solves [-] (0: the hardware's count)")->capture_default_str();

@@ -299,6 +299,8 @@ struct SectionSolver::Impl {
         for (int k = 0; k <= M; ++k)
           for (int j = 0; j <= k; ++j) alpha[static_cast<std::size_t>(k)] += inv_factorial[static_cast<std::size_t>(j)] * series[static_cast<std::size_t>(k - j)];
       }
+      std::array<double, M + 1> alpha_d{}, inv_factorial_d{};  // rounded once: the loops below run in double
+      for (std::size_t k = 0; k <= M; ++k) alpha_d[k] = static_cast<double>(alpha[k]), inv_factorial_d[k] = static_cast<double>(inv_factorial[k]);
       HeaveSeries out;
       const std::size_t T = M + 1, entries = static_cast<std::size_t>(rows_half * half);
       out.terms = static_cast<int>(T);
@@ -330,12 +332,12 @@ struct SectionSolver::Impl {
               const Complex log_zeta = std::log(zeta);
               Complex power = 1.0;
               for (int k = 0; k <= M; ++k) {
-                e[k] = power * static_cast<double>(inv_factorial[static_cast<std::size_t>(k)]);
-                p[k] = static_cast<double>(alpha[static_cast<std::size_t>(k)]) * power - e[k] * log_zeta;
+                e[k] = power * inv_factorial_d[static_cast<std::size_t>(k)];
+                p[k] = alpha_d[static_cast<std::size_t>(k)] * power - e[k] * log_zeta;
                 power *= zeta;
               }
               // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
-              ss[0] += weight * Complex(-2.0 * static_cast<double>(alpha[0]), -2.0 * pi);
+              ss[0] += weight * Complex(-2.0 * alpha_d[0], -2.0 * pi);
               ssl[0] += weight * 2.0;
               for (int k = 1; k <= M; ++k) {
                 ss[k] += weight * (-2.0 * p[k].real() - 2.0 * pi * I * e[k]);

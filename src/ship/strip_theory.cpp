@@ -74,10 +74,17 @@ void run_in_parallel(std::size_t count, int threads, const std::function<void(st
   if (failure) std::rethrow_exception(failure);
 }
 
-// Lagrange weights of the nodes 0, 1, 2, 3 at u (in node spacings from node 0).
-std::array<double, 4> lagrange4(double u) {
-  return {-(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0, u * (u - 2.0) * (u - 3.0) / 2.0, -u * (u - 1.0) * (u - 3.0) / 2.0,
-          u * (u - 1.0) * (u - 2.0) / 6.0};
+// Lagrange weights of the equally spaced nodes 0 .. interpolation_nodes - 1 at u (in node spacings from node 0).
+constexpr int interpolation_nodes = 6;
+std::array<double, interpolation_nodes> lagrange_weights(double u) {
+  std::array<double, interpolation_nodes> w{};
+  for (int q = 0; q < interpolation_nodes; ++q) {
+    double product = 1.0;
+    for (int r = 0; r < interpolation_nodes; ++r)
+      if (r != q) product *= (u - r) / static_cast<double>(q - r);
+    w[static_cast<std::size_t>(q)] = product;
+  }
+  return w;
 }
 
 // int_{x_0}^{x_{count-1}} f dx over the first `count` stations, fourth order at every count on equally spaced
@@ -152,16 +159,17 @@ StripTheory::SectionalTable StripTheory::tabulate(double omega_low, double omega
   if (!(omega_high >= omega_low)) check::fail("omega_high", "rad/s", ">= omega_low = " + check::format_number(omega_low), omega_high);
   const double lo = std::max(omega_low, options_.min_section_omega);
   const double hi = std::max(omega_high, 1.5 * lo);  // a range of at least a few points around a single frequency
-  const double per_octave = options_.section_points_per_octave > 0.0 ? options_.section_points_per_octave : 4.0;
-  const int points = std::max(4, static_cast<int>(std::ceil(std::log2(hi / lo) * per_octave)) + 1);
+  const double per_octave = options_.section_points_per_octave > 0.0 ? options_.section_points_per_octave : 3.0;
+  const int points = std::max(interpolation_nodes, static_cast<int>(std::ceil(std::log2(hi / lo) * per_octave)) + 1);
   SectionalTable table;
   table.log_omega_first = std::log(lo);
   table.log_omega_step = (std::log(hi) - std::log(lo)) / (points - 1);
   table.rows.assign(static_cast<std::size_t>(points), Sectional{std::vector<double>(hull_.x.size(), 0.0), std::vector<double>(hull_.x.size(), 0.0)});
-  // One task per (station, grid point): the threads share the stations' solves evenly.
+  // One task per (station, grid point), station by station: consecutive solves reuse one section's low-frequency series
+  // (megabytes) from the cache instead of streaming every station's in turn; threads take interleaved grid points.
   const std::size_t stations = hull_.x.size();
   run_in_parallel(stations * static_cast<std::size_t>(points), options_.threads, [&](std::size_t task) {
-    const std::size_t i = task % stations, p = task / stations;
+    const std::size_t i = task / static_cast<std::size_t>(points), p = task % static_cast<std::size_t>(points);
     if (solver_index_[i] < 0) return;
     const double w = p + 1 == static_cast<std::size_t>(points) ? hi : std::exp(table.log_omega_first + static_cast<double>(p) * table.log_omega_step);
     const auto r = solvers_[static_cast<std::size_t>(solver_index_[i])].heave_radiation(w);
@@ -174,15 +182,17 @@ StripTheory::SectionalTable StripTheory::tabulate(double omega_low, double omega
 StripTheory::Sectional StripTheory::interpolated(const SectionalTable& table, double omega_e) const {
   using namespace strip_theory;
   const int points = static_cast<int>(table.rows.size());
-  if (points < 4 || !(table.log_omega_step > 0.0)) check::fail("sectional table points", "-", ">= 4 with a positive step (from tabulate())", points);
+  if (points < interpolation_nodes || !(table.log_omega_step > 0.0))
+    check::fail("sectional table points", "-", ">= " + std::to_string(interpolation_nodes) + " with a positive step (from tabulate())", points);
   const double w = std::max(std::abs(check::finite(omega_e, "encounter frequency omega_e", "rad/s")), options_.min_section_omega);
   const double t = std::clamp((std::log(w) - table.log_omega_first) / table.log_omega_step, 0.0, points - 1.0);
-  const int base = std::clamp(static_cast<int>(std::floor(t)) - 1, 0, points - 4);  // nodes base .. base + 3 around t
-  const auto weight = lagrange4(t - base);
+  // nodes base .. base + 5 around t (t between the third and the fourth away from the table's ends)
+  const int base = std::clamp(static_cast<int>(std::floor(t)) - (interpolation_nodes / 2 - 1), 0, points - interpolation_nodes);
+  const auto weight = lagrange_weights(t - base);
   Sectional s;
   s.a33.assign(hull_.x.size(), 0.0);
   s.b33.assign(hull_.x.size(), 0.0);
-  for (int q = 0; q < 4; ++q) {
+  for (int q = 0; q < interpolation_nodes; ++q) {
     const Sectional& row = table.rows[static_cast<std::size_t>(base + q)];
     for (std::size_t i = 0; i < hull_.x.size(); ++i) {
       s.a33[i] += weight[q] * row.a33[i];

@@ -13,7 +13,7 @@
 // Sectional 2-D heave added mass and damping come from the close-fit section solver (ship/section.hpp) at |omega_e|;
 // the equations of motion use the signed omega_e. response() and coefficients() solve the sections at that omega_e;
 // responses() solves them once on a grid log-spaced in omega_e (StripTheoryOptions::section_points_per_octave) and
-// interpolates a33 and b33 (4-point Lagrange in ln omega_e), the stations solved in parallel threads.
+// interpolates a33 and b33 (6-point Lagrange in ln omega_e), the stations solved in parallel threads.
 #pragma once
 
 #include <array>
@@ -48,9 +48,10 @@ struct StripTheoryOptions {
   double min_section_omega = 0.05;
   /// Points per octave of encounter frequency of the grid on which responses() solves the sections, from
   /// min_section_omega to the largest |omega_e| asked for [-]: 0 (one section solve per distinct |omega_e|, the
-  /// reference) or in [2, 64]. At 4 the interpolated a33, b33 of the Wigley hull's sections are within 3e-4 (a33)
-  /// and 2e-3 (b33) of their largest value over the grid (tests/cpp/ship/test_strip_theory.cpp).
-  double section_points_per_octave = 4.0;
+  /// reference) or in [2, 64]. At 3 (6-point Lagrange in ln omega_e) the interpolated a33, b33 of the Wigley hull's
+  /// sections are within 2e-4 (a33) and 1e-3 (b33) of their largest value over the grid (the former default, 4 points
+  /// per octave with 4-point Lagrange: 3e-4 and 2e-3) (tests/cpp/ship/test_strip_theory.cpp, docs/theory/strip_theory.md).
+  double section_points_per_octave = 3.0;
   /// Loads: the ship's mass must equal the displacement within this fraction, and LCG equal LCB within this fraction
   /// of L [-] in (0, 1).
   double balance_tolerance = 0.005;
@@ -133,13 +134,14 @@ class StripTheory {
   [[nodiscard]] Sectional sectional(double omega_e) const;
 
   /// The sections solved once on a grid uniform in ln omega_e from omega_low to omega_high [rad/s] (0 < low < high;
-  /// clamped below at min_section_omega) with section_points_per_octave (at least 4 points), for interpolated().
+  /// clamped below at min_section_omega) with section_points_per_octave (at least 6 points), for interpolated().
   struct SectionalTable {
     double log_omega_first = 0.0, log_omega_step = 0.0;  ///< ln omega_e [ln(rad/s)] of the first point, spacing
     std::vector<Sectional> rows;                         ///< one per grid point
   };
   [[nodiscard]] SectionalTable tabulate(double omega_low, double omega_high) const;
-  /// a33 and b33 at |omega_e| (clamped to the table's range) by 4-point Lagrange interpolation in ln omega_e.
+  /// a33 and b33 at |omega_e| (clamped to the table's range) by 6-point Lagrange interpolation in ln omega_e (the nodes
+  /// around it, three on each side away from the table's ends).
   [[nodiscard]] Sectional interpolated(const SectionalTable& table, double omega_e) const;
 
  private:

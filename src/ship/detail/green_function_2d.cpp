@@ -40,46 +40,57 @@ HFunction h_direct(Complex w) {
   return out;
 }
 
-// The Taylor table (docs/theory/ship.md, "The wave term by Taylor cells"): f(w) = e^w E1(w) solves f' = f - 1/w,
-// so from f(w0) every Taylor coefficient c_n = f^(n)(w0) / n! follows by c_n = (c_{n-1} + (-1/w0)^n) / n, and
-//   f(w0 + d) = sum_n c_n d^n,   H(w0 + d) = H(w0) + d sum_n c_n d^n / (n + 1),   e^{w0 + d} = e^{w0} sum_n d^n / n!.
-// Centres on the unit lattice w0 = -(a + 1/2) + i (b + 1/2) of the quadrant Re w <= 0, Im w >= 0 (where the Green
-// function's w lies), used where |w| >= 4 (and on cells of 1/4 where 1 <= |w| < 4): |d| <= 1/sqrt 2 and
-// |w0| >= 3.5, so |d / w0| <= 0.2, and the series (radius |w0|, the branch point w = 0) is summed until
-// (|d| / |w0|)^n < 1e-17. A point on the cut (Im w = 0, the
-// value from above) is reached from its cell's centre above the cut: the Taylor series is the continuation from
-// the upper half plane, which is the convention of green_function_2d.hpp.
+// The Taylor cells (docs/theory/ship.md, "The wave term by graded Taylor cells"): f(w) = e^w E1(w) solves
+// f' = f - 1/w, so from f(w0) every Taylor coefficient c_n = f^(n)(w0) / n! follows by c_n = (c_{n-1} + (-1/w0)^n) / n,
+//   f(w0 + d) = sum_n c_n d^n,   H(w0 + d) = H(w0) + d sum_n c_n d^n / (n + 1).
+// Graded lattices: level k holds 1/8 2^k <= |w| < 1/4 2^k on cells of side R_k / 8 (R_k = 1/8 2^k) over the square
+// -2 R_k < Re w <= 0, 0 <= Im w < 2 R_k of the quadrant where the Green function's w lies, so |d| <= R_k / (8 sqrt 2),
+// |w0| >= 0.91 R_k and |d / w0| <= 0.097 at every level: the series (radius |w0|, the branch point w = 0) is summed
+// until (|d| / |w0|)^n < 1e-17, at most 17 terms. A point on the cut (Im w = 0, the value from above) is reached from
+// its cell's centre above the cut: the Taylor series is the continuation from the upper half plane, which is the
+// convention of green_function_2d.hpp.
 constexpr int most_terms = 64;
+constexpr double smallest_cell_modulus = 0.125;  // below: E1's series (|w| < 1/8: at most 10 terms)
+constexpr int cell_levels = 9;                   // 1/8 <= |w| < 64
+constexpr int cells_per_side = 16;
+// From here on the asymptotic series (A&S 5.1.51), f ~ sum_n (-1)^n n! / w^{n+1}: its terms fall below 1e-17 of the
+// sum before n ~ |w| (at most 33 terms at |w| = 40); the exponentially small term it leaves out on the cut,
+// -i pi e^w, is below pi e^{-40} |w| ~ 5e-16 of |f| where it is largest (Re w = -|w|).
+constexpr double asymptotic_modulus = 40.0;
 
 struct TaylorCentre {
-  Complex w0, f, h, e, q;  // f(w0), H(w0), e^{w0}, q = -1/w0
+  Complex w0, f, h, q;  // f(w0), H(w0), q = -1/w0
 };
 
-// One lattice: cells of side `cell` [-] covering -side * cell < Re w <= 0, 0 <= Im w < side * cell, used where
-// |w| >= smallest_modulus (|d| <= cell / sqrt 2 and |w0| >= 0.88 smallest_modulus: |d / w0| <= 0.2 for cell =
-// smallest_modulus / 4).
-class TaylorTable {
+class TaylorCells {
  public:
-  TaylorTable(double cell, int side, double smallest_modulus)
-      : inverse_cell_(1.0 / cell), side_(side), smallest2_(smallest_modulus * smallest_modulus),
-        centres_(static_cast<std::size_t>(side * side)) {
+  TaylorCells() : centres_(static_cast<std::size_t>(cell_levels * cells_per_side * cells_per_side)) {
     for (int n = 1; n <= most_terms + 1; ++n) inverse_[static_cast<std::size_t>(n)] = 1.0 / n;
-    for (int a = 0; a < side; ++a)
-      for (int b = 0; b < side; ++b) {
-        TaylorCentre& c = centres_[static_cast<std::size_t>(a * side + b)];
-        c.w0 = Complex(-(a + 0.5) * cell, (b + 0.5) * cell);
-        const HFunction exact = h_direct(c.w0);
-        c.f = exact.dh, c.h = exact.h, c.e = exact.e, c.q = -1.0 / c.w0;
-      }
+    for (int level = 0; level < cell_levels; ++level) {
+      const double cell = std::ldexp(smallest_cell_modulus, level) / 8.0;
+      for (int a = 0; a < cells_per_side; ++a)
+        for (int b = 0; b < cells_per_side; ++b) {
+          TaylorCentre& c = centres_[index(level, a, b)];
+          c.w0 = Complex(-(a + 0.5) * cell, (b + 0.5) * cell);
+          const HFunction exact = h_direct(c.w0);
+          c.f = exact.dh, c.h = exact.h, c.q = -1.0 / c.w0;
+        }
+    }
   }
 
-  // false outside the table (the caller evaluates otherwise).
+  // f and H at w from its cell; false where smallest_cell_modulus <= |w| < asymptotic_modulus does not hold or w lies
+  // outside the quadrant (the caller evaluates otherwise).
   bool evaluate(Complex w, HFunction& out) const {
-    const double x = -w.real() * inverse_cell_, y = w.imag() * inverse_cell_;
-    if (!(x >= 0.0 && y >= 0.0 && x < side_ && y < side_) || std::norm(w) < smallest2_) return false;
-    const TaylorCentre& c = centres_[static_cast<std::size_t>(static_cast<int>(x) * side_ + static_cast<int>(y))];
+    const double r2 = std::norm(w);
+    if (!(r2 >= smallest_cell_modulus * smallest_cell_modulus && r2 < asymptotic_modulus * asymptotic_modulus)) return false;
+    // 64 |w|^2 in [4^k, 4^{k+1}) at level k: ilogb is 2k or 2k + 1.
+    const int level = std::ilogb(r2 / (smallest_cell_modulus * smallest_cell_modulus)) / 2;
+    const double inverse_cell = 8.0 / std::ldexp(smallest_cell_modulus, level);
+    const double x = -w.real() * inverse_cell, y = w.imag() * inverse_cell;
+    if (!(x >= 0.0 && y >= 0.0 && x < cells_per_side && y < cells_per_side)) return false;
+    const TaylorCentre& c = centres_[index(level, static_cast<int>(x), static_cast<int>(y))];
     const Complex d = w - c.w0;
-    const double d2 = std::norm(d), ratio2 = d2 * std::norm(c.q);  // |d|^2, |d / w0|^2
+    const double ratio2 = std::norm(d) * std::norm(c.q);  // |d / w0|^2
     Complex qn = 1.0, cn = c.f, dn = 1.0, f = c.f, h = c.f;
     double bound = 1.0;
     for (int n = 1; n < most_terms; ++n) {
@@ -92,38 +103,36 @@ class TaylorTable {
       bound *= ratio2;
       if (bound < 1e-34) break;
     }
-    // e^d: terms |d|^n / n! < 1e-17 (|e^d| >= e^{-0.71})
-    Complex ed = 1.0, term = 1.0;
-    double size2 = 1.0;
-    for (int n = 1; n < most_terms; ++n) {
-      term *= d * inverse_[static_cast<std::size_t>(n)];
-      ed += term;
-      size2 *= d2 * inverse_[static_cast<std::size_t>(n)] * inverse_[static_cast<std::size_t>(n)];
-      if (size2 < 1e-34) break;
-    }
     out.dh = f;
     out.h = c.h + d * h;
-    out.e = c.e * ed;
+    out.e = std::exp(w);
     return true;
   }
 
  private:
-  double inverse_cell_;
-  int side_;
-  double smallest2_;
+  static std::size_t index(int level, int a, int b) {
+    return static_cast<std::size_t>((level * cells_per_side + a) * cells_per_side + b);
+  }
   std::vector<TaylorCentre> centres_;
   std::array<double, most_terms + 2> inverse_{};
 };
 
-// |w| >= 4 on the unit lattice to |Re w|, Im w < 80; 1 <= |w| < 4 on cells of 1/4. Built once (thread-safe
-// initialisation of statics), 6,656 direct evaluations.
-const TaylorTable& outer_table() {
-  static const TaylorTable table(1.0, 80, 4.0);
-  return table;
+// Built once (thread-safe initialisation of statics), 2,304 direct evaluations.
+const TaylorCells& taylor_cells() {
+  static const TaylorCells cells;
+  return cells;
 }
-const TaylorTable& inner_table() {
-  static const TaylorTable table(0.25, 16, 1.0);
-  return table;
+
+// |w| >= asymptotic_modulus: f by A&S 5.1.51 summed until a term is below 1e-17 of the sum.
+HFunction h_asymptotic(Complex w) {
+  const Complex inverse = 1.0 / w;
+  Complex term = inverse, f = inverse;
+  for (int n = 1; n < most_terms; ++n) {
+    term *= -static_cast<double>(n) * inverse;
+    f += term;
+    if (std::norm(term) < 1e-34 * std::norm(f)) break;
+  }
+  return {f + std::log(w), f, std::exp(w)};
 }
 
 Complex wave_argument(double K, double y_p, double z_p, double y_q, double z_q) {
@@ -148,7 +157,9 @@ GreenRemainder remainder_from(const HFunction& hf, double K, double two_log_K, d
 HFunction h_function(Complex w) {
   using namespace green_function_2d;
   HFunction out;
-  if (outer_table().evaluate(w, out) || inner_table().evaluate(w, out)) return out;
+  if (taylor_cells().evaluate(w, out)) return out;
+  if (std::norm(w) >= asymptotic_modulus * asymptotic_modulus && w.real() <= 0.0 && w.imag() >= 0.0 && std::isfinite(std::norm(w)))
+    return h_asymptotic(w);
   return h_direct(w);
 }
 

@@ -25,8 +25,8 @@ using Complex = std::complex<double>;
 struct HFunction {
   Complex h, dh, e;
 };
-/// By Taylor cells on the unit lattice where |w| >= 4 and -80 < Re w, Im w < 80, on cells of 1/4 where 1 <= |w| < 4
-/// (tested against h_function_direct), by h_function_direct elsewhere.
+/// By graded Taylor cells where 1/8 <= |w| < 40 (cells of |w| / 8 to |w| / 16), by the asymptotic series of E1 where
+/// |w| >= 40 (tested against h_function_direct), by h_function_direct where |w| < 1/8.
 HFunction h_function(Complex w);
 /// By the series (A&S 5.1.11) or the continued fraction (5.1.22) of E1 (the reference).
 HFunction h_function_direct(Complex w);

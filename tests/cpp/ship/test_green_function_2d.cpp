@@ -95,18 +95,20 @@ TEST(GreenFunction2D, SatisfiesTheFreeSurfaceConditionAndIsSymmetric) {
 }
 
 TEST(GreenFunction2D, TaylorCellsEqualTheDirectEvaluation) {
-  // h_function (Taylor cells where |w| >= 1) against h_function_direct (E1's series or continued fraction) on a
-  // lattice of 350 x 375 points of the quadrant -80 < Re w <= 0, 0 <= Im w < 80 not aligned with the cells, the
-  // cut Im w = 0 (the value from above), the cells' edges and the switch between the two lattices at |w| = 4
-  // included. The direct evaluation is itself accurate to ~1e-11 relative where E1's series sums terms up to
-  // e^{|w|} to a result of size e^{-Re w} (|w| + Re w <= 12: exponential_integral.hpp), ~1e-15 elsewhere; the cells'
-  // centres come from it. Bounds: 1e-10 relative (H' and e^w), 1e-12 relative to max(1, |H|) for H. Measured here
-  // (printed): 1.7e-11 (at w = -36 + 31.5 i, |w| + Re w = 11.8: the series's cancellation), 2.4e-13, 9e-16.
+  // h_function (graded Taylor cells where 1/8 <= |w| < 40, E1's asymptotic series beyond) against h_function_direct
+  // (E1's series or continued fraction) on a lattice of 350 x 375 points of the quadrant -80 < Re w <= 0,
+  // 0 <= Im w < 80 not aligned with the cells, a finer one on -4 < Re w <= 0, 0 <= Im w < 4, rays out to |w| = 150,
+  // the cut Im w = 0 (the value from above), the cells' edges, every switch between two levels of cells
+  // (|w| = 2^k / 8) and the switch to the asymptotic series at |w| = 40 included. The direct evaluation is itself
+  // accurate to ~1e-11 relative where E1's series sums terms up to e^{|w|} to a result of size e^{-Re w}
+  // (|w| + Re w <= 12: exponential_integral.hpp), ~1e-15 elsewhere; the cells' centres come from it. Bounds: 1e-10
+  // relative (H' and e^w), 1e-12 relative to max(1, |H|) for H. Measured here (printed): 1.6e-11 (at
+  // w = -20.1 + 24.9 i, |w| + Re w = 11.9: the series's cancellation), 2.4e-13, 0 (e^w by std::exp on both sides).
   double worst_dh = 0.0, worst_h = 0.0, worst_e = 0.0;
   Complex worst_at = 0.0;
   int count = 0;
   auto check = [&](Complex w) {
-    if (std::norm(w) < 1.0) return;
+    if (std::norm(w) < 1.0 / 64.0) return;
     const auto fast = detail::h_function(w), exact = detail::h_function_direct(w);
     const double dh = std::abs(fast.dh - exact.dh) / std::abs(exact.dh);
     if (dh > worst_dh) worst_at = w;
@@ -122,17 +124,21 @@ TEST(GreenFunction2D, TaylorCellsEqualTheDirectEvaluation) {
 #endif
   for (double x = 0.0; x < 80.0; x += step_x)
     for (double y = 0.0; y < 80.0; y += step_y) check({-x, y});
+  for (double x = 0.0; x < 4.0; x += 0.1 * step_x)
+    for (double y = 0.0; y < 4.0; y += 0.1 * step_y) check({-x, y});
   for (double t = 0.0; t < 80.0; t += 0.04) {
+    const double angle = 0.5 * pi + t / 80.0 * 0.5 * pi;
     check({-t, 0.0});                   // the cut
     check({-t, 3.0}), check({-3.0, t});  // cell edges
-    check(std::polar(4.0, 0.5 * pi + t / 80.0 * 0.5 * pi));  // the lattices' switch
-    check(std::polar(4.0 - 1e-12, 0.5 * pi + t / 80.0 * 0.5 * pi));
+    for (double r = 0.125; r <= 64.0; r *= 2.0) check(std::polar(r, angle)), check(std::polar(r * (1.0 - 1e-12), angle));  // levels
+    check(std::polar(40.0, angle)), check(std::polar(40.0 - 1e-12, angle));  // the asymptotic series
+    for (const double r : {90.0, 150.0}) check(std::polar(r, angle));  // (the series of the reference needs < 500 terms)
   }
   EXPECT_GT(count, 1000);
   EXPECT_LT(worst_dh, 1e-10);
   EXPECT_LT(worst_h, 1e-12);
   EXPECT_LT(worst_e, 1e-13);
-  std::printf("Taylor cells against the direct evaluation: H' %.2e (at w = %g + %g i), H %.2e, e^w %.2e (%d points)\n", worst_dh,
+  std::printf("Taylor cells and the asymptotic series against the direct evaluation: H' %.2e (at w = %g + %g i), H %.2e, e^w %.2e (%d points)\n", worst_dh,
               worst_at.real(), worst_at.imag(), worst_h, worst_e, count);
   // and the remainder W with its gradient, as the section solver calls it
   for (const double K : {0.7, 9.0, 60.0}) {

@@ -161,17 +161,21 @@ TEST(StripTheory, LongWavesHeaveOneAndPitchTheSlope) {
 }
 
 TEST(StripTheory, InterpolatedSectionsAtTheGridPointsAreTheSolvesAndBetweenThemWithinTheStatedError) {
-  // The grid of responses(): 4 points per octave from 2 to 11.3 rad/s (11 points; 7 stations, 2 threads). At the
-  // grid points the interpolation returns the solves themselves; half-way between them (the worst place for a
-  // 4-point Lagrange interpolant, error O(h^4)) it stays within the bound stated in strip_theory.hpp: 3e-4 of the
-  // largest a33 and 2e-3 of the largest b33 over the grid at each station (the b33 peak near K b = 0.5 is the
-  // sharpest feature). Measured here: 2.3e-4 and 4.2e-4 (printed).
+  // The grid of responses(): the default 3 points per octave from 2 to 12.7 rad/s (9 points; 7 stations, 2 threads).
+  // At the grid points the interpolation returns the solves themselves; half-way between them (the worst place for
+  // the 6-point Lagrange interpolant, error O(h^6)) it stays within the bound stated in strip_theory.hpp: 2e-4 of the
+  // largest a33 and 1e-3 of the largest b33 over the grid at each station (the b33 peak near K b = 0.5 is the
+  // sharpest feature; this coarse hull's b33 is less smooth than the 32-panel sections, on which 3 points per
+  // octave with 6 nodes beat the former 4 with 4 nodes everywhere: docs/theory/strip_theory.md). Measured here
+  // (printed): 1.65e-4 and 6.3e-4; the former default (4 points per octave, 4-point Lagrange) gave 2.3e-4 and 4.2e-4
+  // on its grid (2 to 11.3 rad/s) under the former bounds 3e-4 and 2e-3.
   auto o = coarse(0.0);
   o.threads = 2;
+  EXPECT_EQ(o.section_points_per_octave, 3.0);
   const Hull hull = wigley_hull(L, B, T, 7, 8);
   const StripTheory strip(hull, deep, o);
-  const auto table = strip.tabulate(2.0, 2.0 * std::pow(2.0, 2.5));
-  ASSERT_EQ(table.rows.size(), 11u);
+  const auto table = strip.tabulate(2.0, 2.0 * std::pow(2.0, 8.0 / 3.0));
+  ASSERT_EQ(table.rows.size(), 9u);
   const std::size_t mid = 3;
   for (std::size_t p = 0; p < table.rows.size(); p += 4) {
     const double w = std::exp(table.log_omega_first + static_cast<double>(p) * table.log_omega_step);
@@ -184,7 +188,7 @@ TEST(StripTheory, InterpolatedSectionsAtTheGridPointsAreTheSolvesAndBetweenThemW
   for (const auto& row : table.rows)
     for (std::size_t i = 0; i < stations; ++i) amax[i] = std::max(amax[i], std::abs(row.a33[i])), bmax[i] = std::max(bmax[i], std::abs(row.b33[i]));
   double worst_a = 0.0, worst_b = 0.0;
-  for (std::size_t p = 0; p + 1 < table.rows.size(); p += 3) {
+  for (std::size_t p = 0; p + 1 < table.rows.size(); p += 2) {
     const double w = std::exp(table.log_omega_first + (static_cast<double>(p) + 0.5) * table.log_omega_step);
     const auto direct = strip.sectional(w);
     const auto s = strip.interpolated(table, w);
@@ -193,8 +197,8 @@ TEST(StripTheory, InterpolatedSectionsAtTheGridPointsAreTheSolvesAndBetweenThemW
       worst_b = std::max(worst_b, std::abs(s.b33[i] - direct.b33[i]) / bmax[i]);
     }
   }
-  EXPECT_LT(worst_a, 3e-4);
-  EXPECT_LT(worst_b, 2e-3);
+  EXPECT_LT(worst_a, 2e-4);
+  EXPECT_LT(worst_b, 1e-3);
   std::printf("interpolation error: a33 %.2e, b33 %.2e of their largest values\n", worst_a, worst_b);
   // responses() uses such a grid: its RAOs agree with the direct solves (points_per_octave 0) to the same order.
   auto reference = o;
