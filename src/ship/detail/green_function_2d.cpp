@@ -1,6 +1,8 @@
 #include "ship/detail/green_function_2d.hpp"
 
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -59,8 +61,11 @@ constexpr int cells_per_side = 16;
 constexpr double asymptotic_modulus = 40.0;
 
 struct TaylorCentre {
-  Complex w0, f, h, q;  // f(w0), H(w0), q = -1/w0
+  Complex w0, f, h, q, e;  // f(w0), H(w0), q = -1/w0, e^{w0}
 };
+// Up to this level (|w| < 8, |d| <= 0.71) e^w = e^{w0} sum_n d^n / n! (at most 17 terms, cheaper than std::exp's
+// sincos); above it std::exp.
+constexpr int last_series_exponential_level = 5;
 
 class TaylorCells {
  public:
@@ -68,12 +73,13 @@ class TaylorCells {
     for (int n = 1; n <= most_terms + 1; ++n) inverse_[static_cast<std::size_t>(n)] = 1.0 / n;
     for (int level = 0; level < cell_levels; ++level) {
       const double cell = std::ldexp(smallest_cell_modulus, level) / 8.0;
+      inverse_cell_[static_cast<std::size_t>(level)] = 1.0 / cell;
       for (int a = 0; a < cells_per_side; ++a)
         for (int b = 0; b < cells_per_side; ++b) {
           TaylorCentre& c = centres_[index(level, a, b)];
           c.w0 = Complex(-(a + 0.5) * cell, (b + 0.5) * cell);
           const HFunction exact = h_direct(c.w0);
-          c.f = exact.dh, c.h = exact.h, c.q = -1.0 / c.w0;
+          c.f = exact.dh, c.h = exact.h, c.q = -1.0 / c.w0, c.e = exact.e;
         }
     }
   }
@@ -83,9 +89,10 @@ class TaylorCells {
   bool evaluate(Complex w, HFunction& out) const {
     const double r2 = std::norm(w);
     if (!(r2 >= smallest_cell_modulus * smallest_cell_modulus && r2 < asymptotic_modulus * asymptotic_modulus)) return false;
-    // 64 |w|^2 in [4^k, 4^{k+1}) at level k: ilogb is 2k or 2k + 1.
-    const int level = std::ilogb(r2 / (smallest_cell_modulus * smallest_cell_modulus)) / 2;
-    const double inverse_cell = 8.0 / std::ldexp(smallest_cell_modulus, level);
+    // 64 |w|^2 in [4^k, 4^{k+1}) at level k: its binary exponent (a normal number here) is 2k or 2k + 1.
+    const double scaled = r2 / (smallest_cell_modulus * smallest_cell_modulus);
+    const int level = static_cast<int>((std::bit_cast<std::uint64_t>(scaled) >> 52) - 1023) / 2;
+    const double inverse_cell = inverse_cell_[static_cast<std::size_t>(level)];
     const double x = -w.real() * inverse_cell, y = w.imag() * inverse_cell;
     if (!(x >= 0.0 && y >= 0.0 && x < cells_per_side && y < cells_per_side)) return false;
     const TaylorCentre& c = centres_[index(level, static_cast<int>(x), static_cast<int>(y))];
@@ -105,7 +112,21 @@ class TaylorCells {
     }
     out.dh = f;
     out.h = c.h + d * h;
-    out.e = std::exp(w);
+    if (level > last_series_exponential_level) {
+      out.e = std::exp(w);
+      return true;
+    }
+    // e^d: terms |d|^n / n! < 1e-17 (|e^d| >= e^{-0.71})
+    const double d2 = std::norm(d);
+    Complex ed = 1.0, term = 1.0;
+    double size2 = 1.0;
+    for (int n = 1; n < most_terms; ++n) {
+      term *= d * inverse_[static_cast<std::size_t>(n)];
+      ed += term;
+      size2 *= d2 * inverse_[static_cast<std::size_t>(n)] * inverse_[static_cast<std::size_t>(n)];
+      if (size2 < 1e-34) break;
+    }
+    out.e = c.e * ed;
     return true;
   }
 
@@ -115,6 +136,7 @@ class TaylorCells {
   }
   std::vector<TaylorCentre> centres_;
   std::array<double, most_terms + 2> inverse_{};
+  std::array<double, cell_levels> inverse_cell_{};
 };
 
 // Built once (thread-safe initialisation of statics), 2,304 direct evaluations.

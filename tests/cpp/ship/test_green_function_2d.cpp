@@ -103,7 +103,7 @@ TEST(GreenFunction2D, TaylorCellsEqualTheDirectEvaluation) {
   // accurate to ~1e-11 relative where E1's series sums terms up to e^{|w|} to a result of size e^{-Re w}
   // (|w| + Re w <= 12: exponential_integral.hpp), ~1e-15 elsewhere; the cells' centres come from it. Bounds: 1e-10
   // relative (H' and e^w), 1e-12 relative to max(1, |H|) for H. Measured here (printed): 1.6e-11 (at
-  // w = -20.1 + 24.9 i, |w| + Re w = 11.9: the series's cancellation), 2.4e-13, 0 (e^w by std::exp on both sides).
+  // w = -20.1 + 24.9 i, |w| + Re w = 11.9: the series's cancellation), 2.4e-13, 8.6e-16.
   double worst_dh = 0.0, worst_h = 0.0, worst_e = 0.0;
   Complex worst_at = 0.0;
   int count = 0;
