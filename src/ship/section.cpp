@@ -188,9 +188,14 @@ struct SectionSolver::Impl {
   struct HeaveSeries {
     double k_max = 0.0, zeta_max = 0.0;     // [rad/m], [m]
     int terms = 0;                           // m = 0 .. terms - 1
-    // Per entry (r, j), column-major, the coefficients of K^m contiguous in m: D and S of K^m (complex), of K^m ln K (real).
-    std::vector<Complex> d, s;
-    std::vector<double> d_log, s_log;
+    // Per entry (r, j) of D, column-major, the coefficients of K^m contiguous in m: of K^m (complex), of K^m ln K (real).
+    std::vector<Complex> d;
+    std::vector<double> d_log;
+    // S enters only through the right-hand side S V, V the (frequency-free) heave normals: per row r the coefficients
+    // of S V in the same layout, and its Rankine part.
+    std::vector<Complex> rhs;
+    std::vector<double> rhs_log;
+    std::vector<double> rhs_rankine;
   };
   mutable std::once_flag heave_series_once;
   mutable HeaveSeries heave_series_data;
@@ -305,9 +310,10 @@ struct SectionSolver::Impl {
       const std::size_t T = M + 1, entries = static_cast<std::size_t>(rows_half * half);
       out.terms = static_cast<int>(T);
       out.d.assign(entries * T, 0.0);
-      out.s.assign(entries * T, 0.0);
       out.d_log.assign(entries * T, 0.0);
-      out.s_log.assign(entries * T, 0.0);
+      out.rhs.assign(static_cast<std::size_t>(rows_half) * T, 0.0);
+      out.rhs_log.assign(static_cast<std::size_t>(rows_half) * T, 0.0);
+      out.rhs_rankine.assign(static_cast<std::size_t>(rows_half), 0.0);
       const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
       double zeta_max = 0.0;
       std::array<Complex, M + 1> e{}, p{};  // e_m = zeta^m / m!; H' = sum K^m (p_m - e_m ln K)
@@ -317,15 +323,19 @@ struct SectionSolver::Impl {
           const auto [py, pz] = row_point(i);
           const std::size_t at = static_cast<std::size_t>(j * rows_half + r) * T;
           Complex* sd = &out.d[at];
-          Complex* ss = &out.s[at];
           double* sdl = &out.d_log[at];
-          double* ssl = &out.s_log[at];
+          // S(r, j) V_j summed over j into row r (V_j = n_3 of panel j, and of its mirror)
+          Complex* ss = &out.rhs[static_cast<std::size_t>(r) * T];
+          double* ssl = &out.rhs_log[static_cast<std::size_t>(r) * T];
+          const double normal = panels[static_cast<std::size_t>(j)].n[heave];
+          const Eigen::Index jm = n - 1 - j;
+          out.rhs_rankine[static_cast<std::size_t>(r)] += normal * (log_direct(i, j) + log_image(i, j) + log_direct(i, jm) + log_image(i, jm));
           for (const Eigen::Index column : {j, n - 1 - j}) {
             const detail::SectionPanel& panel = panels[static_cast<std::size_t>(column)];
             for (std::size_t g = 0; g < gauss.x.size(); ++g) {
               const double t = 0.5 * (1.0 + gauss.x[g]);
               const double qy = panel.ay + t * (panel.by - panel.ay), qz = panel.az + t * (panel.bz - panel.az);
-              const double weight = 0.5 * gauss.w[g] * panel.length;
+              const double weight = 0.5 * gauss.w[g] * panel.length, weight_s = weight * normal;
               const Complex zeta(pz + qz, std::abs(py - qy));
               const double sgn = py > qy ? 1.0 : (py < qy ? -1.0 : 0.0);
               zeta_max = std::max(zeta_max, std::abs(zeta));
@@ -337,11 +347,11 @@ struct SectionSolver::Impl {
                 power *= zeta;
               }
               // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
-              ss[0] += weight * Complex(-2.0 * alpha_d[0], -2.0 * pi);
-              ssl[0] += weight * 2.0;
+              ss[0] += weight_s * Complex(-2.0 * alpha_d[0], -2.0 * pi);
+              ssl[0] += weight_s * 2.0;
               for (int k = 1; k <= M; ++k) {
-                ss[k] += weight * (-2.0 * p[k].real() - 2.0 * pi * I * e[k]);
-                ssl[k] += weight * 2.0 * e[k].real();
+                ss[k] += weight_s * (-2.0 * p[k].real() - 2.0 * pi * I * e[k]);
+                ssl[k] += weight_s * 2.0 * e[k].real();
               }
               // dz_q = dY = -2 K Re H' - 2 pi i K e^w;  dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w): the K^{k+1} terms.
               for (int k = 0; k < M; ++k) {
@@ -371,17 +381,17 @@ struct SectionSolver::Impl {
     const Eigen::Index half = n / 2, rows_half = half + m / 2;
     const detail::WaveNumber wave(K);
     const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
-    Eigen::MatrixXcd D(rows_half, half), S(rows_half, half);
+    Eigen::MatrixXcd D(rows_half, half);
     const bool series = options.low_frequency_series && K > 0.0 && K <= heave_series().k_max;
+    Eigen::VectorXcd rhs(rows_half);
     if (series) {
-      // Rankine parts of both columns, then sum_m K^m (u_m + v_m ln K).
+      // Rankine parts of both columns, then sum_m K^m (u_m + v_m ln K), for D and for the right-hand side S V.
       const HeaveSeries& hs = heave_series();
       for (Eigen::Index r = 0; r < rows_half; ++r) {
         const Eigen::Index i = r < half ? r : n + (r - half);
         for (Eigen::Index j = 0; j < half; ++j) {
           const Eigen::Index jm = n - 1 - j;
           D(r, j) = normal_direct(i, j) + normal_image(i, j) + normal_direct(i, jm) + normal_image(i, jm) + (i == j || i == jm ? pi : 0.0);
-          S(r, j) = log_direct(i, j) + log_image(i, j) + log_direct(i, jm) + log_image(i, jm);
         }
       }
       // The terms of order m are bounded by (K zeta_max)^m / m! (times 1 + |ln K| and 2 pi): summed while that exceeds 1e-18.
@@ -393,18 +403,17 @@ struct SectionSolver::Impl {
         pw *= K;
       }
       const std::size_t T = static_cast<std::size_t>(hs.terms);
+      auto series_sum = [&](const std::vector<Complex>& u, const std::vector<double>& v, std::size_t at) {
+        Complex sum = 0.0;
+        for (std::size_t k = 0; k < power.size(); ++k) sum += power[k] * (u[at + k] + log_K * v[at + k]);
+        return sum;
+      };
       for (Eigen::Index j = 0; j < half; ++j)
-        for (Eigen::Index r = 0; r < rows_half; ++r) {
-          const std::size_t at = static_cast<std::size_t>(j * rows_half + r) * T;
-          Complex dsum = 0.0, ssum = 0.0;
-          for (std::size_t k = 0; k < power.size(); ++k) {
-            dsum += power[k] * (hs.d[at + k] + log_K * hs.d_log[at + k]);
-            ssum += power[k] * (hs.s[at + k] + log_K * hs.s_log[at + k]);
-          }
-          D(r, j) += dsum;
-          S(r, j) += ssum;
-        }
+        for (Eigen::Index r = 0; r < rows_half; ++r) D(r, j) += series_sum(hs.d, hs.d_log, static_cast<std::size_t>(j * rows_half + r) * T);
+      for (Eigen::Index r = 0; r < rows_half; ++r)
+        rhs(r) = hs.rhs_rankine[static_cast<std::size_t>(r)] + series_sum(hs.rhs, hs.rhs_log, static_cast<std::size_t>(r) * T);
     } else {
+      Eigen::MatrixXcd S(rows_half, half);
       for (Eigen::Index r = 0; r < rows_half; ++r) {
         const Eigen::Index i = r < half ? r : n + (r - half);
         for (Eigen::Index j = 0; j < half; ++j) {
@@ -415,10 +424,10 @@ struct SectionSolver::Impl {
           S(r, j) = s1 + s2;
         }
       }
+      Eigen::VectorXcd V(half);
+      for (Eigen::Index j = 0; j < half; ++j) V(j) = panels[static_cast<std::size_t>(j)].n[heave];
+      rhs = S * V;
     }
-    Eigen::VectorXcd V(half);
-    for (Eigen::Index j = 0; j < half; ++j) V(j) = panels[static_cast<std::size_t>(j)].n[heave];
-    const Eigen::VectorXcd rhs = S * V;
     if (m == 0) return D.partialPivLu().solve(rhs);
     return D.colPivHouseholderQr().solve(rhs);
   }
