@@ -316,7 +316,6 @@ struct SectionSolver::Impl {
       out.rhs_rankine.assign(static_cast<std::size_t>(rows_half), 0.0);
       const auto& gauss = hydro::detail::gauss_legendre(options.quadrature_points);
       double zeta_max = 0.0;
-      std::array<Complex, M + 1> e{}, p{};  // e_m = zeta^m / m!; H' = sum K^m (p_m - e_m ln K)
       for (Eigen::Index j = 0; j < half; ++j)
         for (Eigen::Index r = 0; r < rows_half; ++r) {
           const Eigen::Index i = r < half ? r : n + (r - half);
@@ -340,26 +339,32 @@ struct SectionSolver::Impl {
               const double sgn = py > qy ? 1.0 : (py < qy ? -1.0 : 0.0);
               zeta_max = std::max(zeta_max, std::abs(zeta));
               const Complex log_zeta = std::log(zeta);
-              Complex power = 1.0;
-              for (int k = 0; k <= M; ++k) {
-                e[k] = power * inv_factorial_d[static_cast<std::size_t>(k)];
-                p[k] = alpha_d[static_cast<std::size_t>(k)] * power - e[k] * log_zeta;
-                power *= zeta;
-              }
+              const double lr = log_zeta.real(), li = log_zeta.imag(), zr = zeta.real(), zi = zeta.imag();
+              const double wy = weight * panel.ny, wz = weight * panel.nz, two_pi = 2.0 * pi;
               // W = -2 Re H + 2 ln K - 2 pi i e^w; H has H' 's coefficients except at m = 0 (no e_0 ln w term).
-              ss[0] += weight_s * Complex(-2.0 * alpha_d[0], -2.0 * pi);
+              ss[0] += weight_s * Complex(-2.0 * alpha_d[0], -two_pi);
               ssl[0] += weight_s * 2.0;
-              for (int k = 1; k <= M; ++k) {
-                ss[k] += weight_s * (-2.0 * p[k].real() - 2.0 * pi * I * e[k]);
-                ssl[k] += weight_s * 2.0 * e[k].real();
-              }
-              // dz_q = dY = -2 K Re H' - 2 pi i K e^w;  dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w): the K^{k+1} terms.
-              for (int k = 0; k < M; ++k) {
-                const Complex dz = -2.0 * p[k].real() - 2.0 * pi * I * e[k];
-                const Complex dy = -sgn * (2.0 * p[k].imag() + 2.0 * pi * e[k]);
-                const double dz_log = 2.0 * e[k].real(), dy_log = sgn * 2.0 * e[k].imag();
-                sd[k + 1] += weight * (dy * panel.ny + dz * panel.nz);
-                sdl[k + 1] += weight * (dy_log * panel.ny + dz_log * panel.nz);
+              // One pass over m in real arithmetic: e_m = zeta^m / m!, p_m = alpha_m zeta^m - e_m ln zeta (H' = sum K^m
+              // (p_m - e_m ln K)); -2 Re p_m - 2 pi i e_m is W's K^m coefficient (m >= 1) and dz_q's K^{m+1} one
+              // (dz_q = dY = -2 K Re H' - 2 pi i K e^w), dy_q = -dX = -sgn (2 K Im H' + 2 pi K e^w) likewise.
+              double power_r = 1.0, power_i = 0.0;
+              for (int k = 0; k <= M; ++k) {
+                const double f = inv_factorial_d[static_cast<std::size_t>(k)], a = alpha_d[static_cast<std::size_t>(k)];
+                const double er = power_r * f, ei = power_i * f;
+                const double pr = a * power_r - (er * lr - ei * li), pim = a * power_i - (er * li + ei * lr);
+                const double dz_r = -2.0 * pr + two_pi * ei, dz_i = -two_pi * er;
+                if (k >= 1) {
+                  ss[k] += weight_s * Complex(dz_r, dz_i);
+                  ssl[k] += weight_s * 2.0 * er;
+                }
+                if (k < M) {
+                  const double dy_r = -sgn * (2.0 * pim + two_pi * er), dy_i = -sgn * two_pi * ei;
+                  sd[k + 1] += Complex(wy * dy_r + wz * dz_r, wy * dy_i + wz * dz_i);
+                  sdl[k + 1] += wy * sgn * 2.0 * ei + wz * 2.0 * er;
+                }
+                const double next_r = power_r * zr - power_i * zi;
+                power_i = power_r * zi + power_i * zr;
+                power_r = next_r;
               }
             }
           }
