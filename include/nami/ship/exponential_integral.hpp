@@ -6,7 +6,8 @@
 // Algorithm (Abramowitz & Stegun 1964, chapter 5):
 //   - the power series 5.1.11, E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!), where its terms do
 //     not cancel badly: |z| <= 4, or |z| + Re z <= 12 (the terms grow to ~e^{|z|} while the sum is
-//     ~e^{-Re z}: at most e^12 ~ 1.6e5 of cancellation, ~1e-11 relative);
+//     ~e^{-Re z}: at most e^12 ~ 1.6e5 of cancellation, ~1e-11 relative) with |z| <= 100 (beyond, the
+//     series needs more than 500 terms and its terms overflow past |z| ~ 700);
 //   - elsewhere the continued fraction 5.1.22, E1(z) = e^{-z} (1/(z+ 1/(1+ 1/(z+ 2/(1+ 2/(z+ ...))))),
 //     in its even form evaluated by the modified Lentz method (Press et al., Numerical Recipes 3rd ed.,
 //     sections 5.2 and 6.3), which converges for every z off the negative real axis.

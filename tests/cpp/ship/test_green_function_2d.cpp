@@ -50,6 +50,24 @@ TEST(ExponentialIntegral, SeriesAndContinuedFractionMeetSmoothly) {
   }
 }
 
+TEST(ExponentialIntegral, LargeArgumentsBesideTheNegativeAxis) {
+  // A&S 5.1.51: e^z E1(z) ~ (1/z) sum_n (-1)^n n! / z^n, truncated at its smallest term (n ~ |z|), whose error
+  // ~e^{-|z|} (and the Stokes term -i pi e^z, ~e^{Re z}) are far below double precision for |z| >= 100. The
+  // power series the function used here before (capped at 500 terms) returned e^z E1 ~ 4e-20 at -400 + i.
+  for (const Complex z : {Complex(-400.0, 1.0), Complex(-250.0, 3.0), Complex(-800.0, 2.0), Complex(-150.0, 20.0),
+                          Complex(-120.0, 0.0), Complex(101.0, 1.0)}) {
+    Complex sum = 0.0, term = 1.0;
+    for (int n = 1; n < static_cast<int>(std::abs(z)) && std::abs(term) > 1e-30; ++n) {
+      sum += term;
+      term *= -static_cast<double>(n) / z;
+    }
+    const Complex expected = sum / z;
+    EXPECT_LT(std::abs(scaled_exponential_integral_e1(z) - expected), 1e-14 * std::abs(expected)) << z;
+  }
+  // On the cut from above the imaginary part is -pi (A&S 5.1.7) at any |z|.
+  EXPECT_DOUBLE_EQ(exponential_integral_e1({-200.0, 0.0}).imag(), -pi);
+}
+
 TEST(ExponentialIntegral, RejectsZeroAndNaN) {
   EXPECT_THROW(exponential_integral_e1({0.0, 0.0}), nami::InvalidArgument);
   EXPECT_THROW(exponential_integral_e1({std::nan(""), 0.0}), nami::InvalidArgument);
