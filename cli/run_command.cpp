@@ -70,9 +70,10 @@ void add_run_command(CLI::App& root, std::vector<Command>& commands) {
       "summary with its plots in one page, results.json, results.nc, CSV, plots) atomically. Without a case: the built-in default case, Nagasaki's (1982) "
       "semi-submersible at full scale (examples/semisub.toml). Stages: (1) hydrostatics: displacement, KB, KG, BM, GM "
       "about both axes, natural periods; (2) hydrodynamics: RAOs (surge/sway, heave, pitch/roll per unit wave "
-      "amplitude, m/m and rad/m, with phases) and mean drift coefficients over the regular-wave periods [s] in head, "
-      "beam and following seas, from the 2-D region-matching solver applied through the loaded width l [m] "
-      "(Nagasaki 1982; a 3-D solver can replace this stage); (3) slow drift: with a mooring, from the case's drift tables or the hydrodynamics stage's; "
+      "amplitude, m/m and rad/m, with phases) and mean drift coefficients over the regular-wave periods [s] at the "
+      "case's headings, from the provider [hydrodynamics] method names: bem (the 3-D panel method, the built-in case's; "
+      "the strip results beside it), strip (the 2-D region-matching solver through the loaded width l [m], Nagasaki "
+      "1982), import (a capytaine NetCDF) or wamit (WAMIT output files); (3) slow drift: with a mooring, from the case's drift tables or the hydrodynamics stage's; "
       "(4) statistics: significant, 1/10 and expected-maximum amplitudes [m, rad] and mean drift force [N] in each "
       "sea state (long- or short-crested), long-term exceedance over a scatter diagram.");
   app->add_option("case", o->case_file, "case file (TOML); none: the built-in semi-submersible");

@@ -162,7 +162,7 @@ StripResult compute_strip(const Case& c) {
   const hydro::SolverOptions options = solver_options(c);
   out.tables.method = "2-D strip results applied through loaded width l (Nagasaki 1982 eqs. 3.4-3.5, 5.1): "
                       "region-matching solver (" + c.hydrodynamics.matching + " matching) on the rectangular section "
-                      "along the waves at the case's draft; a 3-D solver can replace this stage";
+                      "along the waves at the case's draft (method = \"bem\" computes the body in 3-D)";
 
   const std::vector<StripInput> inputs = strip_inputs(c, report);
   for (std::size_t i = 0; i < inputs.size(); ++i) {

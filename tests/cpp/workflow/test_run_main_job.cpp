@@ -151,7 +151,7 @@ TEST(RunMainJob, DefaultCaseProducesEveryOutput) {
   EXPECT_NE(json["stages"]["hydrodynamics"]["method"].get<std::string>().find("2-D strip results applied through loaded width l"),
             std::string::npos);
   EXPECT_EQ(json["stages"]["statistics"]["responses"].size(), 5u * 2u * 3u);
-  EXPECT_NE(run.report.summary_markdown.find("a 3-D solver can replace this stage"), std::string::npos);
+  EXPECT_NE(run.report.summary_markdown.find("method = \"bem\" computes the body in 3-D"), std::string::npos);
   // The mass the sections carry is the weights' (1,071,658 t), beside what the sections displace.
   EXPECT_NE(run.report.summary_markdown.find("Mass (1071658 t; the sections displace 1.511e6 t and 1.511e6 t)"),
             std::string::npos);
