@@ -11,6 +11,7 @@
 #include "nami/ship/section.hpp"
 #include "nami/waves/dispersion.hpp"
 #include "nami_testing.hpp"
+#include "rectangle_comparison.hpp"
 #include "ship/detail/finite_depth_section_green.hpp"
 #include "ship/detail/green_function_2d.hpp"
 
@@ -72,25 +73,11 @@ void expect_rectangle_matches_region_matching(double b, double d, double h, doub
   SectionOptions options;
   options.min_panels = 48;
   const auto r = SectionSolver(rectangle_offsets(b, d, 1, 1), env, options).solve(omega);
-  const double sign[3] = {1.0, 1.0, -1.0};
-  double impedance[3];
-  for (int i = 0; i < 3; ++i) impedance[i] = std::hypot(omega * ref.added_mass[i][i], ref.radiation_damping[i][i]);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const double s = sign[i] * sign[j];
-      // Sway and heave A and B and roll A relative; roll damping and the couplings (through zero over frequency) on
-      // the scale of the radiation impedance |omega A + i B| of the modes involved.
-      const bool main = i == j && i < 2;
-      const double scale = main ? 0.0 : tolerance * std::sqrt(impedance[i] * impedance[j]);
-      EXPECT_TRUE(near_relative(r.added_mass[i][j], s * ref.added_mass[i][j], tolerance, i == j ? 0.0 : scale / omega))
-          << i << j << " kb " << kb << " h " << h;
-      EXPECT_TRUE(near_relative(r.radiation_damping[i][j], s * ref.radiation_damping[i][j], tolerance, scale)) << i << j << " kb " << kb << " h " << h;
-    }
-  for (int i = 0; i < 3; ++i) {
-    const Complex ref_x = sign[i] * ref.excitation[0][i];
-    const double scale = i < 2 ? std::abs(ref_x) : std::abs(ref.excitation[0][0]) * b;
-    EXPECT_LT(std::abs(r.excitation[0][i] - ref_x), tolerance * scale) << i << " kb " << kb << " h " << h;
-    EXPECT_LT(std::abs(r.haskind_excitation[0][i] - r.excitation[0][i]), tolerance * scale) << i << " kb " << kb << " h " << h;
+  const std::string label = " kb " + std::to_string(kb) + " h " + std::to_string(h);
+  rectangle_comparison::expect_section_near_rectangle(r, ref, omega, b, tolerance, label);
+  for (int i = 0; i < 3; ++i) {  // Haskind's exciting forces equal the pressure integration's, on the same scale
+    const double scale = i < 2 ? std::abs(ref.excitation[0][i]) : std::abs(ref.excitation[0][0]) * b;
+    EXPECT_LT(std::abs(r.haskind_excitation[0][i] - r.excitation[0][i]), tolerance * scale) << i << label;
   }
 }
 

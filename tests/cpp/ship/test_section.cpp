@@ -15,6 +15,7 @@
 #include "nami/ship/section.hpp"
 #include "nami/ship/ursell_multipole.hpp"
 #include "nami_testing.hpp"
+#include "rectangle_comparison.hpp"
 
 namespace test_section {
 
@@ -146,27 +147,7 @@ void expect_rectangle_matches_region_matching(const RectangleCase& c, bool remov
   options.min_panels = 72;
   options.remove_irregular_frequencies = remove_irregular;
   const auto r = SectionSolver(rectangle_offsets(c.b, c.d, 1, 1), deep, options).solve(omega);
-  // rectangle frame: x = y (ship), Surge = Sway, Heave = Heave, Pitch = -Roll; beta = 0 is wave_direction +pi/2.
-  const double sign[3] = {1.0, 1.0, -1.0};
-  // The main terms (sway and heave A and B, roll A) within `tolerance` relative. Roll damping and the couplings
-  // pass through zero over frequency: they are compared on the scale of the radiation impedance
-  // |omega A + i B| of the modes involved.
-  double impedance[3];
-  for (int i = 0; i < 3; ++i) impedance[i] = std::hypot(omega * ref.added_mass[i][i], ref.radiation_damping[i][i]);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const double s = sign[i] * sign[j];
-      const double ref_a = s * ref.added_mass[i][j], ref_b = s * ref.radiation_damping[i][j];
-      const bool main = i == j && i < 2;
-      const double scale = main ? 0.0 : tolerance * std::sqrt(impedance[i] * impedance[j]);
-      EXPECT_TRUE(near_relative(r.added_mass[i][j], ref_a, tolerance, i == j ? 0.0 : scale / omega)) << i << j << " kb " << c.kb;
-      EXPECT_TRUE(near_relative(r.radiation_damping[i][j], ref_b, tolerance, scale)) << i << j << " kb " << c.kb;
-    }
-  for (int i = 0; i < 3; ++i) {
-    const auto ref_x = sign[i] * ref.excitation[0][i];
-    const double scale = i < 2 ? std::abs(ref_x) : std::abs(ref.excitation[0][0]) * c.b;  // the roll moment passes through 0 too
-    EXPECT_LT(std::abs(r.excitation[0][i] - ref_x), tolerance * scale) << i << " kb " << c.kb;
-  }
+  rectangle_comparison::expect_section_near_rectangle(r, ref, omega, c.b, tolerance, " kb " + std::to_string(c.kb));
 }
 
 TEST(Section, RectangleMatchesRegionMatching) {
