@@ -55,14 +55,14 @@ def rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def worker_nami(gdf, omega, threads, symmetry, depth, lid="own"):
+def worker_nami(gdf, omega, threads, symmetry, depth, lid="own", self_term="flux"):
     import xarray  # noqa: F401  (imported before the clock, as capytaine's worker imports capytaine and xarray:
     from nami import hydro  # nami.hydro.bem imports it on its first call, ~0.5 s of CPU that is not the solve)
 
     base = rss_mb()
     t0, c0 = time.perf_counter(), time.process_time()
     ds = hydro.bem([omega], [0.0], mesh=gdf, depth=depth, rho=RHO, g=G, threads=threads,
-                   lid="off" if lid == "off" else "on", symmetry=symmetry)
+                   lid="off" if lid == "off" else "on", symmetry=symmetry, self_term=self_term)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     a = ds.added_mass.isel(omega=0).values.tolist()
     b = ds.radiation_damping.isel(omega=0).values.tolist()
@@ -162,10 +162,10 @@ def worker_capytaine(gdf, omega, threads, depth, lid_mode="own"):
                 panels=int(mesh.nb_faces), lid_panels=0 if lid is None else int(lid.nb_faces))
 
 
-def run_worker(tool, gdf, omega, threads, depth, symmetry="auto", lid="own"):
+def run_worker(tool, gdf, omega, threads, depth, symmetry="auto", lid="own", self_term="flux"):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OPENBLAS_NUM_THREADS=str(threads), MKL_NUM_THREADS=str(threads))
     cmd = [sys.executable, __file__, "--worker", tool, "--gdf", gdf, "--omega", str(omega), "--threads", str(threads),
-           "--symmetry", symmetry, "--depth", str(depth), "--lid", lid]
+           "--symmetry", symmetry, "--depth", str(depth), "--lid", lid, "--self-term", self_term]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
     if out.returncode != 0:
         raise RuntimeError(f"{tool} failed on {gdf}:\n{out.stderr[-3000:]}")
@@ -213,10 +213,12 @@ def main():
     p.add_argument("--levels", default="0,1", help="indices into the panel sizes (0: ~1,000, 1: ~2,000, 2: ~4,000)")
     p.add_argument("--thread-counts", default="1,2")
     p.add_argument("--reference-off", action="store_true", help="also run nami with --symmetry off")
+    p.add_argument("--self-term", default="flux", choices=["flux", "flat"],
+                   help="nami's self term (flat: the classical constant-panel method, capytaine's discrete problem)")
     p.add_argument("--out")
     a = p.parse_args()
     if a.worker == "nami":
-        print(json.dumps(worker_nami(a.gdf, a.omega, a.threads, a.symmetry, a.depth, a.lid)))
+        print(json.dumps(worker_nami(a.gdf, a.omega, a.threads, a.symmetry, a.depth, a.lid, a.self_term)))
         return
     if a.worker == "capytaine":
         print(json.dumps(worker_capytaine(a.gdf, a.omega, a.threads, a.depth, a.lid)))
@@ -233,11 +235,11 @@ def main():
                 omega = a.omega if a.omega is not None else BODIES[body][1]
                 for threads in [int(x) for x in a.thread_counts.split(",")]:
                     c = run_worker("capytaine", gdf, omega, threads, a.depth, lid=a.lid)
-                    n = run_worker("nami", gdf, omega, threads, a.depth, lid=a.lid)
+                    n = run_worker("nami", gdf, omega, threads, a.depth, lid=a.lid, self_term=a.self_term)
                     if a.lid == "same" and n["lid_panels"] is not None and n["lid_panels"] != c["lid_panels"]:
                         raise RuntimeError(f"nami's lid has {n['lid_panels']} panels, the rebuilt one {c['lid_panels']}")
                     row = dict(body=body, panel_size=size, panels=c["panels"], capytaine_lid_panels=c["lid_panels"],
-                               omega=omega, threads=threads, depth=a.depth, lid=a.lid, nami=n, capytaine=c,
+                               omega=omega, threads=threads, depth=a.depth, lid=a.lid, self_term=a.self_term, nami=n, capytaine=c,
                                diff=relative_differences(n, c), load=os.getloadavg()[0])
                     if a.reference_off:
                         row["nami_off"] = run_worker("nami", gdf, omega, threads, a.depth, "off")

@@ -39,11 +39,12 @@ struct BemOptions {
   std::string depth = "inf", omega, headings_deg = "0";
   double rho = sea_water_density, g = standard_gravity;
   bool rho_given = false, g_given = false, depth_given = false;
-  bool edge_grading_given = false, lid_given = false, lid_depth_given = false;  // else --case takes the case file's
+  bool edge_grading_given = false, lid_given = false, lid_depth_given = false, self_term_given = false;  // else --case takes the case file's
   int threads = 0;
   std::string lid = "auto";
   double lid_depth = 0.0;
   std::string symmetry = "auto";
+  std::string self_term = "flux";
   std::string rotation_centre = "0,0,0";
   std::optional<double> mass;
   std::string cog, gyradius;
@@ -177,6 +178,7 @@ int run_bem(const BemOptions& o) {
   options.lid = o.lid_given || !case_options ? bem::lid_mode_from_string(o.lid) : case_options->lid;
   options.lid_depth = o.lid_depth_given || !case_options ? o.lid_depth : case_options->lid_depth;
   options.symmetry = bem::symmetry_mode_from_string(o.symmetry);
+  options.self_term = o.self_term_given || !case_options ? bem::self_term_from_string(o.self_term) : case_options->self_term;
   options.hull_flow = o.near_field;
   const auto omegas = omega_list(o.omega);
   auto directions = parse_grid(o.headings_deg, "--headings-deg", "deg");
@@ -250,6 +252,12 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
                   "planes of symmetry x = 0 / y = 0: auto (solve the half/quarter-size parity problems when hull and lid have "
                   "them; same results, faster) | off (the whole mesh)")
       ->capture_default_str();
+  app->add_option("--self-term", o->self_term,
+                  "the panels' self term: flux (corrected so that each panel's source keeps its flux through the closed double "
+                  "body; removes the flat-panel method's first-order error on curved hulls) | flat (1/2 alone, the classical "
+                  "constant-panel method, as capytaine; --case default: the case's hydrodynamics.self_term)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->self_term_given = true; });
   app->add_option("--rotation-centre", o->rotation_centre,
                   "x,y,z [m] of the rotations (mesh frame; with --case too: give the case's G to match `nami run`, which solves about G)")
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "detail/dense_lu.hpp"
+#include "detail/self_term.hpp"
 #include "detail/format.hpp"
 #include "detail/rankine.hpp"
 #include "detail/symmetric_solve.hpp"
@@ -77,6 +78,14 @@ LidMode lid_mode_from_string(std::string_view text) {
   check::fail("lid", "-", "auto, on or off", text);
 }
 
+std::string_view to_string(SelfTerm term) { return term == SelfTerm::flux ? "flux" : "flat"; }
+
+SelfTerm self_term_from_string(std::string_view text) {
+  if (text == "flux") return SelfTerm::flux;
+  if (text == "flat") return SelfTerm::flat;
+  throw InvalidArgument("self_term must be \"flux\" or \"flat\", got \"" + std::string(text) + "\"");
+}
+
 bool SolverOptions::IsValid(std::string* why) const {
   auto fail = [&](std::string message) {
     if (why) *why = std::move(message);
@@ -97,7 +106,7 @@ bool SolverOptions::IsValid(std::string* why) const {
 }
 
 FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, std::span<const double> wave_directions,
-                                const Environment& env, const SolverOptions& options) {
+                                const Environment& env, const SolverOptions& options, std::span<const double> self_terms) {
   using namespace solver;
   std::string why;
   if (!options.IsValid(&why)) throw InvalidArgument(why);
@@ -162,6 +171,13 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const detail::RankineZones zones{options.near_radius, options.far_radius};
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double factor = -1.0 / (4.0 * pi);
+  // The hull's self terms 1/2 + c_i (SelfTerm::flux, detail/self_term.hpp); the lid is flat: c = 0 there.
+  std::vector<double> self_correction(n, 0.0);
+  if (options.self_term == SelfTerm::flux) {
+    const std::vector<double> computed = self_terms.size() == nb ? std::vector<double>{} : detail::flux_consistent_self_terms(mesh.panels, zones, threads);
+    const auto& c = computed.empty() ? self_terms : std::span<const double>(computed);
+    std::copy(c.begin(), c.end(), self_correction.begin());
+  }
   // The integrals over panel j of 1/r + image/r1 and of their gradient at the centroid of panel i (exact or
   // approximated by zones, rankine.hpp).
   auto rankine_part = [&](std::size_t i, std::size_t j) {
@@ -186,7 +202,7 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   // body: -sigma/2.
   auto entry = [&](std::size_t i, std::size_t j, Complex value, const Eigen::Vector3cd& gradient) {
     const double jump = i < nb ? 0.5 : -0.5;
-    return detail::Influence{factor * panels[i].geometry.normal.cast<Complex>().dot(gradient) + (i == j ? jump : 0.0), factor * value};
+    return detail::Influence{factor * panels[i].geometry.normal.cast<Complex>().dot(gradient) + (i == j ? jump + self_correction[i] : 0.0), factor * value};
   };
   auto influence = [&](std::size_t i, std::size_t j) {
     const auto [value, gradient] = panel_integrals(i, j);
@@ -224,11 +240,12 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
       for (std::size_t j = 0; j < n; ++j)
         velocity_integrals.block<3, 1>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(j)) = factor * panel_integrals(i, j).second;
     });
-    // grad phi on the fluid side = the principal value plus the jump sigma n / 2 (its normal part is K sigma = V).
+    // grad phi on the fluid side = the principal value plus the jump sigma n / 2, with the self term's c (its
+    // normal part is K sigma = V).
     result.hull_velocity = velocity_integrals * sigma;
     for (std::size_t i = 0; i < nb; ++i)
       result.hull_velocity.middleRows<3>(static_cast<Eigen::Index>(3 * i)) +=
-          0.5 * panels[i].geometry.normal.cast<Complex>() * sigma.row(static_cast<Eigen::Index>(i));
+          (0.5 + self_correction[i]) * panels[i].geometry.normal.cast<Complex>() * sigma.row(static_cast<Eigen::Index>(i));
     result.hull_potential = phi;
     // Diffraction columns per unit wave amplitude, with the incident wave: -(i g / omega) (psi + solved).
     const Complex scale = -I * env.g / omega;
@@ -329,15 +346,19 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
   for (double w : omegas)
     if ((w == 0.0 || std::isinf(w)) && !env.is_deep())
       check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The self terms depend on the hull alone: once for every frequency.
+  const std::vector<double> self_terms = options.self_term == SelfTerm::flux
+                                             ? detail::flux_consistent_self_terms(mesh.panels, {options.near_radius, options.far_radius}, threads)
+                                             : std::vector<double>{};
   auto one_frequency = [&](double w, const SolverOptions& o) {
     if (w == 0.0 || std::isinf(w)) {
       const LimitGreenFunction g(w == 0.0 ? LimitGreenFunction::Limit::zero_frequency : LimitGreenFunction::Limit::infinite_frequency);
-      return solve_frequency(mesh, g, wave_directions, env, o);
+      return solve_frequency(mesh, g, wave_directions, env, o, self_terms);
     }
     const auto g = green_function(w, env);
-    return solve_frequency(mesh, *g, wave_directions, env, o);
+    return solve_frequency(mesh, *g, wave_directions, env, o, self_terms);
   };
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (threads == 1 || omegas.size() < static_cast<std::size_t>(threads)) {
     for (double w : omegas) out.frequencies.push_back(one_frequency(w, options));
     return out;

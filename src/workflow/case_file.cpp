@@ -631,6 +631,7 @@ void read_hydrodynamics(Section& s, CaseHydrodynamics& h, const std::filesystem:
   h.edge_grading = s.number("edge_grading").value_or(h.edge_grading);
   h.lid = s.string("lid").value_or(h.lid);
   const auto lid_depth = s.quantity("lid_depth", length, false, Domain::non_negative);
+  h.self_term = s.string("self_term").value_or(h.self_term);
   h.deep_water = s.boolean("deep_water").value_or(h.deep_water);
   h.strip_beside = s.boolean("strip_beside").value_or(h.strip_beside);
   const auto file = s.string("file");
@@ -673,6 +674,13 @@ void read_hydrodynamics(Section& s, CaseHydrodynamics& h, const std::filesystem:
     }
   });
   if (lid_depth) h.lid_depth = *lid_depth;
+  checked(s, "self_term", [&] {
+    try {
+      return bem::self_term_from_string(h.self_term);
+    } catch (const InvalidArgument&) {
+      throw InvalidArgument(s.key_path("self_term") + " [-] must be flux or flat, got " + h.self_term);
+    }
+  });
   if (file) {
     const bool wamit = h.method == "wamit";
     if (file->empty())

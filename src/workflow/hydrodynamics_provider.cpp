@@ -228,6 +228,7 @@ bem::SolverOptions case_solver_options(const Case& c) {
   bem::SolverOptions options;
   options.lid = bem::lid_mode_from_string(c.hydrodynamics.lid);
   options.lid_depth = c.hydrodynamics.lid_depth;
+  options.self_term = bem::self_term_from_string(c.hydrodynamics.self_term);
   return options;
 }
 

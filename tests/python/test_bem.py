@@ -19,9 +19,10 @@ def test_hemisphere_limits_layout_and_symmetry():
     half_sphere = rho * math.pi * a ** 3 / 3  # double body = sphere: surge at omega = 0, heave at omega = inf
     surge0 = float(ds.added_mass.sel(radiating_dof="Surge", influenced_dof="Surge")[0])
     heave_inf = float(ds.added_mass.sel(radiating_dof="Heave", influenced_dof="Heave")[1])
-    # constant panels converge from above at first order (docs/verification.md): 7-8 % on this coarse mesh
-    assert 1.0 < surge0 / half_sphere < 1.10
-    assert 1.0 < heave_inf / half_sphere < 1.10
+    # with the flux self term constant panels converge at second order, from below on the inscribed polyhedron
+    # (docs/verification.md "The self term"): measured -3.3 % and -5.9 % on this coarse mesh (64 panels); bounds + a tenth
+    assert 0.963 < surge0 / half_sphere < 1.0
+    assert 0.935 < heave_inf / half_sphere < 1.0
     # Froude-Krylov heave at omega = 0 is the hydrostatic force rho g A_WP of the polygonal waterplane
     fk = complex(ds.Froude_Krylov_force.sel(influenced_dof="Heave")[0, 0])
     assert fk.real > 0.9 * rho * 9.81 * math.pi * a * a

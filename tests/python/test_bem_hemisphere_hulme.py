@@ -14,10 +14,11 @@ from nami import hydro
 
 G, RHO, VOLUME = 9.81, 1000.0, 2.0 * math.pi / 3.0  # a = 1 m
 
-# Errors nami / multipole - 1 measured at K a = 1 (2026-12-17, lid and symmetry "auto"): 256 panels surge A +4.18 %,
-# B +5.77 %, heave A +2.54 %, B +2.65 %; 576 panels +3.01 %, +4.45 %, +1.96 %, +1.60 %. The bounds are the
-# 576-panel errors x 1.1; the 256-panel errors must be larger (first-order convergence from above).
-BOUND_576 = {("surge", "A"): 0.0331, ("surge", "B"): 0.0490, ("heave", "A"): 0.0216, ("heave", "B"): 0.0176}
+# Errors nami / multipole - 1 measured at K a = 1 (lid and symmetry "auto", the flux self term): 256 panels surge A
+# -0.68 %, B -2.21 %, heave A -0.96 %, B +0.88 %; 576 panels -0.33 %, -1.18 %, -0.37 %, +0.34 % (the flat self term:
+# +4.18 %, +5.77 %, +2.54 %, +2.65 % and +3.01 %, +4.45 %, +1.96 %, +1.60 %). The bounds are the 576-panel errors x 1.1;
+# the 256-panel errors must be larger by more than 1.8 (second order: (12/8)^2 = 2.25).
+BOUND_576 = {("surge", "A"): 0.0037, ("surge", "B"): 0.0130, ("heave", "A"): 0.0041, ("heave", "B"): 0.0038}
 
 
 def coefficients(n_theta, ka):
@@ -36,8 +37,8 @@ def test_panel_method_approaches_the_multipole_solution_at_ka_1():
     for (mode, q), bound in BOUND_576.items():
         ref = hydro.hemisphere_multipole(1.0, mode)["added_mass" if q == "A" else "damping"]
         e_coarse, e_finer = coarse[(mode, q)] / ref - 1.0, finer[(mode, q)] / ref - 1.0
-        assert 0.0 < e_finer < bound, (mode, q, e_finer)
-        assert e_finer < e_coarse, (mode, q, e_coarse, e_finer)
+        assert abs(e_finer) < bound, (mode, q, e_finer)
+        assert abs(e_coarse) > 1.8 * abs(e_finer), (mode, q, e_coarse, e_finer)
 
 
 def test_multipole_reference_interface():

@@ -24,7 +24,7 @@ def test_near_field_drift_layout_and_far_field_agreement():
         assert "N/m^2" in v.attrs["units"] and "N m/m^2" in v.attrs["units"]
         assert np.isnan(v.values[0]).all()  # omega = 0: not computed
         surge = float(v.sel(influenced_dof="Surge")[1, 0])
-        assert surge == pytest.approx(float(ds[far][1, 0, 0]), rel=0.026)  # fixed: measured +2.4 % (lid auto; docs/verification.md); bound + a tenth
+        assert surge == pytest.approx(float(ds[far][1, 0, 0]), rel=0.035)  # fixed: measured +3.15 % (lid auto, flux self term: its far field converges faster than the near field; docs/verification.md "The self term"); bound + a tenth
         assert abs(float(v.sel(influenced_dof="Sway")[1, 0])) < 1e-6 * abs(surge)
     assert ds["drift_force_near_field"].dims == ("omega", "wave_direction", "influenced_dof")
     plain = hydro.bem([1.0], [0.0], body="hemisphere:1.0", panel_size=0.5)

@@ -1,5 +1,6 @@
 """nami hydro bem: the CLI of the 3-D panel method (help, formats in capytaine's layout, mesh files, errors)."""
 import json
+import math
 import os
 import subprocess
 
@@ -102,3 +103,26 @@ def test_case_lid_keys_and_the_flags_that_override_them(tmp_path):
     bad.write_text(text.replace('method = "bem"', 'method = "bem"\nlid_depth_m = -1.0', 1))
     r = run(*common[:3], str(bad), *common[4:])
     assert r.returncode != 0 and "hydrodynamics.lid_depth_m [m] must be >= 0" in r.stderr
+
+
+def test_self_term_flag_and_case_key(tmp_path):
+    # --self-term flux (the default) and flat solve different discrete problems; the case's hydrodynamics.self_term
+    # reaches `nami hydro bem --case` and --self-term overrides it; a bad name is refused with the allowed values.
+    def added_mass(*args):
+        r = run(*args, "--omega", "0", "--format", "json")
+        assert r.returncode == 0, r.stderr
+        return json.loads(r.stdout)["data_vars"]["added_mass"]["data"][0][0][0]
+
+    half_sphere = 1000 * math.pi / 3  # surge at omega = 0: half a sphere's added mass, rho V / 2
+    flux, flat = added_mass(*BASE), added_mass(*BASE, "--self-term", "flat")
+    assert abs(flux / half_sphere - 1) < 0.5 * abs(flat / half_sphere - 1)  # -3.3 % against +7.2 % (64 panels)
+    root = os.path.join(os.path.dirname(__file__), "..", "..")
+    text = open(os.path.join(root, "examples", "semisub.toml")).read()
+    case = tmp_path / "semisub_flat.toml"
+    case.write_text(text.replace('method = "bem"', 'method = "bem"\nself_term = "flat"', 1))
+    common = ["hydro", "bem", "--case", str(case), "--panel-size", "40", "--depth", "inf"]
+    from_case = added_mass(*common)
+    assert from_case == added_mass(*common, "--self-term", "flat")
+    assert from_case != added_mass(*common, "--self-term", "flux")
+    r = run(*BASE, "--omega", "1", "--self-term", "curved")
+    assert r.returncode != 0 and 'self_term must be "flux" or "flat", got "curved"' in r.stderr

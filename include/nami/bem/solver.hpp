@@ -4,7 +4,9 @@
 // Constant-panel source formulation. With phi(x) = -(1/4 pi) integral over S of sigma G dS (G of
 // include/nami/bem/green_function.hpp), the normal velocity at the centroid x_i of panel i is
 //     dphi/dn(x_i) = sigma_i / 2 - (1/4 pi) sum_j sigma_j integral over panel j of dG(x_i, xi)/dn_i dS,
-// which is set to the body's normal velocity: n_k (radiation, unit velocity in mode k; n_4..6 = (x - c) x n
+// which is set to the body's normal velocity (with SelfTerm::flux the self term sigma_i / 2 becomes
+// (1/2 + c_i) sigma_i, c_i restoring the discrete flux identity of detail/self_term.hpp, which removes the flat
+// panels' first-order error on curved hulls and at edges): n_k (radiation, unit velocity in mode k; n_4..6 = (x - c) x n
 // about the rotation centre c) or -d phi_0/dn (diffraction). The 1/r and 1/r1 parts are integrated exactly
 // (Hess & Smith 1964, Newman 1986), G_wave at 1 or 2 x 2 Gauss points. Irregular frequencies are removed by
 // the extended boundary integral equation of the lid (interior free surface, Kleinman 1982; as capytaine:
@@ -43,6 +45,14 @@ std::string_view to_string(LidMode mode);
 /// "auto", "on" or "off"; throws InvalidArgument naming the value.
 LidMode lid_mode_from_string(std::string_view text);
 
+/// The self term of the normal-velocity equation: flux = 1/2 + c_i, c restoring the discrete flux identity of
+/// each panel's source through the closed double body (detail/self_term.hpp; removes the flat-panel method's
+/// first-order error on curved hulls); flat = 1/2 alone, the classical constant-panel method (capytaine's).
+enum class SelfTerm { flux, flat };
+std::string_view to_string(SelfTerm term);
+/// "flux" or "flat"; throws InvalidArgument naming the value.
+SelfTerm self_term_from_string(std::string_view text);
+
 struct SolverOptions {
   Eigen::Vector3d rotation_centre = Eigen::Vector3d::Zero();  ///< c of the rotations [m], mesh frame
   int threads = 0;                  ///< assembly threads [-]; 0: all hardware threads
@@ -52,6 +62,7 @@ struct SolverOptions {
   SymmetryMode symmetry = SymmetryMode::automatic;
   double lid_panel_size = 0.0;      ///< [m]; 0: the square root of the mean hull panel area
   double lid_depth = 0.0;           ///< lid plane at z = -lid_depth [m]; 0: a quarter of the lid panel size
+  SelfTerm self_term = SelfTerm::flux;
   int wave_quadrature = 1;          ///< Gauss points per direction for G_wave [-]: 1 (centroid) or 2 (2 x 2)
   double near_radius = 4.0;         ///< exact 1/r integrals within this many panel radii [-]
   double far_radius = 10.0;         ///< one-point 1/r beyond this many panel radii [-] (2 x 2 Gauss between)
@@ -106,8 +117,11 @@ struct BemResults {
 
 /// Solves radiation and diffraction at one frequency with the Green function `green`. Headings are
 /// ignored at omega = +inf (no incident wave: the exciting forces are 0).
+/// `self_terms`: the c_i of SelfTerm::flux computed beforehand for this mesh and options (solve() does it once for
+/// all frequencies); empty: computed here.
 FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, std::span<const double> wave_directions,
-                                const Environment& environment, const SolverOptions& options);
+                                const Environment& environment, const SolverOptions& options,
+                                std::span<const double> self_terms = {});
 
 /// Every frequency: omega = 0 and omega = +inf use the exact limits (LimitGreenFunction, deep water
 /// only), other values nami::bem::green_function(omega, env). Throws InvalidArgument for a negative or

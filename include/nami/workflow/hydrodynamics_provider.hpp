@@ -65,7 +65,7 @@ double wave_direction(double relative_heading);
 /// overrides the case's hydrodynamics.edge_grading.
 bem::Mesh case_mesh(const Case& c, double panel_size = 0.0, std::optional<double> edge_grading = std::nullopt);
 
-/// The case's panel-solver options: the lid (hydrodynamics.lid, lid_depth_m); the rest bem::SolverOptions' defaults
+/// The case's panel-solver options: the lid (hydrodynamics.lid, lid_depth_m) and the self term (self_term); the rest bem::SolverOptions' defaults
 /// (the main job then puts the rotation centre at G, `nami hydro bem --case` at --rotation-centre).
 bem::SolverOptions case_solver_options(const Case& c);
 /// The case's mass properties in the mesh frame: mass, centre of gravity, inertia about G with the roll and

@@ -190,10 +190,10 @@ TEST(Kochin, MacCamyFuchsReferenceTendsToTheReflectingWall) {
   EXPECT_TRUE(near_relative(maccamy_fuchs_drift(60.0, 1.0, deep), 2.0 / 3.0 * deep.rho * deep.g, 0.02));
 }
 
-// Measured without the lid (which conserves energy exactly, above): +3.08 % (160 panels), +2.75 % (640 panels) at
-// draft 4/k. The constant-panel solution's error depends on the panels' aspect ratio (wide panels overestimate,
-// tall ones underestimate: 0.998 with 32 panels around, 1.061 with 16 around and 16 down) and falls slowly as
-// both are refined (1.6 % at 2176 panels); docs/verification.md. Bounds: the measured errors plus a tenth.
+// Measured without the lid (which conserves energy exactly, above), draft 4/k: -4.08 % (160 panels), -0.96 % (640
+// panels) with the flux self term; the flat self term gave +3.08 % and +2.75 %, its error depending on the panels'
+// aspect ratio (docs/verification.md). Bounds: the measured errors plus a tenth; the finer mesh must cut the error by
+// more than 3 (second order: 4).
 TEST(Kochin, DeepDraftCylinderDriftMatchesMacCamyFuchs) {
   const double a = 1.0, ka = 1.0, draft = 4.0;
   const double omega = std::sqrt(deep.g * ka / a), expected = maccamy_fuchs_drift(ka, a, deep);
@@ -203,10 +203,9 @@ TEST(Kochin, DeepDraftCylinderDriftMatchesMacCamyFuchs) {
     SolverOptions options;
     options.lid = LidMode::off;
     const auto r = solve(mesh, std::vector<double>{omega}, std::vector<double>{0.0}, deep, options).frequencies[0];
-    const double error = r.drift_force_fixed(0, 0) / expected - 1;
-    EXPECT_GT(error, 0.0);
-    EXPECT_LT(error, level == 1 ? 0.034 : 0.031) << "panels " << mesh.size();
-    EXPECT_LT(error, previous);
+    const double error = std::abs(r.drift_force_fixed(0, 0) / expected - 1);
+    EXPECT_LT(error, level == 1 ? 0.045 : 0.0106) << "panels " << mesh.size();
+    EXPECT_LT(3 * error, previous);
     previous = error;
     EXPECT_LT(std::abs(r.drift_force_fixed(0, 1)), 1e-8 * expected);
   }
@@ -235,15 +234,16 @@ TEST(Kochin, LongBoxInBeamSeasApproachesTheTwoDimensionalDrift) {
   const hydro::RectangleSolver section({beam / 2, draft}, Environment{deep.g, deep.rho, 15.0});
   const auto s = section.solve(omega * std::sqrt(std::tanh(15.0)));
   const double per_length = hydro::drift_force_far_field(s.reflection, s.transmission, s.wavenumber, Environment{deep.g, deep.rho, 15.0});
-  // Measured F_3D / (L F_2D): 0.9656 (L = 10 m, 176 panels), 0.9682 (L = 20 m, 336 panels); linear in 1/L that
-  // extrapolates to 0.971, the remaining 3 % being of the size of the panel method's error on these coarse meshes
-  // (the cylinder above). Bounds: the measured shortfalls plus a tenth, and the ratio must grow with L.
+  // Measured F_3D / (L F_2D): 0.9498 (L = 10 m, 176 panels), 0.9571 (L = 20 m, 336 panels); linear in 1/L that
+  // extrapolates to 0.964 (the flat self term: 0.9656, 0.9682, 0.971). The shortfall is of the size of the lid's shift
+  // on these coarse panels (without the lid 0.974 at both lengths, 0.985 / 0.980 with the flat self term) and of
+  // the ends' oscillating share. Bounds: the measured shortfalls plus a tenth, and the ratio must grow with L.
   double previous = 0.0;
   for (double length : fine ? std::vector<double>{10.0, 20.0} : std::vector<double>{10.0}) {
     const auto mesh = mesh_shape("box:" + std::to_string(beam) + "," + std::to_string(length) + "," + std::to_string(draft), 0.5);
     const auto r = solve(mesh, std::vector<double>{omega}, std::vector<double>{0.0}, deep).frequencies[0];
     const double ratio = r.drift_force_fixed(0, 0) / (per_length * length);
-    EXPECT_LT(1 - ratio, length == 10.0 ? 0.038 : 0.035) << "L " << length;
+    EXPECT_LT(1 - ratio, length == 10.0 ? 0.0552 : 0.0472) << "L " << length;
     EXPECT_LT(ratio, 1.0);
     EXPECT_GT(ratio, previous);
     previous = ratio;

@@ -97,7 +97,8 @@ Comparison fixed_surge(const Mesh& mesh, double omega) {
 
 // Measured (docs/verification.md): truncated cylinder a = 1, T = 1: 80 panels near/far - 1 = -6.6 %, 320 panels -2.0 %
 // (the velocity-squared term sees the singular flow at the bottom rim); hemisphere 64 panels -5.0 %, 256 panels -1.0 %,
-// 1024 panels -0.07 %. Bounds: the measured differences plus a tenth.
+// 1024 panels -0.07 % (with the flat self term; the hemisphere with the flux self term below). Bounds: the measured
+// differences plus a tenth.
 TEST(NearFieldDrift, FixedCylinderNearFieldTendsToTheFarField) {
   const double omega = std::sqrt(deep.g);
   const auto coarse = fixed_surge(mesh_vertical_cylinder(1.0, 1.0, 2, 3, 16), omega);
@@ -121,7 +122,10 @@ TEST(NearFieldDrift, FixedHemisphereNearFieldTendsToTheFarFieldInAllDofs) {
     const auto r = solve(mesh, std::vector<double>{omega}, std::vector<double>{beta}, deep, o);
     const auto& f = r.frequencies[0];
     const double surge = f.drift_force_near_field_fixed(0, 0);
-    EXPECT_TRUE(near_relative(surge, f.drift_force_fixed(0, 0), level == 1 ? 0.054 : 0.011));
+    // Measured: near/far - 1 = -0.39 % (64 panels), +1.60 % (256), +1.35 % (1024), +1.06 % (2116 panels): with the
+    // flux self term the far field converges at second order (4686, 4714, 4719 N/m^2) and the near field's velocity-
+    // squared and waterline terms at first order (docs/verification.md "The self term"); bounds: measured plus a tenth.
+    EXPECT_TRUE(near_relative(surge, f.drift_force_fixed(0, 0), level == 1 ? 0.0044 : 0.0176));
     // head seas on an axisymmetric body: no sway, roll or yaw; the far-field yaw is zero too
     EXPECT_LT(std::abs(f.drift_force_near_field_fixed(0, 1)), 1e-6 * surge);
     EXPECT_LT(std::abs(f.drift_force_near_field_fixed(0, 3)), 1e-6 * surge);

@@ -29,24 +29,31 @@ FrequencyResult limit(const Mesh& mesh, LimitGreenFunction::Limit which, SolverO
   return solve_frequency(mesh, LimitGreenFunction(which), {}, water, options);
 }
 
-// Constant panels on the inscribed polyhedron converge at first order in the panel size, from above. The
-// errors measured on these meshes up to 4608 panels (docs/verification.md, "Issue 10: panel method") are
-// sphere A11: 7.0 % (72 panels), 6.0 % (288), 3.5 % (1152 of 24 x 48), 1.9 % (4608); the bounds below are those
-// measured errors rounded up by a tenth of themselves: a broken integral or sign moves them by far more.
+// Constant panels with the flux-consistent self term (SelfTerm::flux) converge at second order in the panel size,
+// from below on these inscribed polyhedra (their volume deficit). Errors measured on these meshes: sphere A11
+// -6.1 % (72 panels), -1.42 % (288); A33 -10.3 %, -2.59 % (the poles' triangles); the bounds are those errors
+// plus a tenth, and halving the panel size must cut each error by more than 3 (2^2 = 4 at second order). The
+// classical flat self term (SelfTerm::flat) converged at first order from above: A11 +7.0 % and +6.0 %.
 TEST(PanelMethod, DeeplySubmergedSphereHasHalfItsDisplacedMass) {
   const double a = 1.0;
   const double expected = water.rho * 2.0 / 3.0 * pi * a * a * a;  // rho V / 2; the free surface at 20 a adds < 1e-4
-  const double bound[2][2] = {{0.077, 0.015}, {0.066, 0.043}};     // (level, surge/heave)
+  const double bound[2][2] = {{0.067, 0.114}, {0.0157, 0.0285}};   // (level, surge/heave)
+  double previous[2] = {0.0, 0.0};
   for (int level = 1; level <= refine; ++level) {
     const auto mesh = mesh_sphere(a, {0, 0, -20 * a}, 6 * level, 12 * level);
     SolverOptions options;
     options.rotation_centre = {0, 0, -20 * a};
     for (auto which : {LimitGreenFunction::Limit::zero_frequency, LimitGreenFunction::Limit::infinite_frequency}) {
       const auto r = limit(mesh, which, options);
-      EXPECT_GT(r.added_mass(0, 0), expected);
-      EXPECT_LT(r.added_mass(0, 0) / expected - 1, bound[level - 1][0]) << "level " << level;
-      EXPECT_GT(r.added_mass(2, 2), expected);
-      EXPECT_LT(r.added_mass(2, 2) / expected - 1, bound[level - 1][1]) << "level " << level;
+      const double errors[2] = {r.added_mass(0, 0) / expected - 1, r.added_mass(2, 2) / expected - 1};
+      for (int m = 0; m < 2; ++m) {
+        EXPECT_LT(errors[m], 0.0) << "level " << level << " mode " << m;
+        EXPECT_LT(-errors[m], bound[level - 1][m]) << "level " << level << " mode " << m;
+        if (level == 2 && which == LimitGreenFunction::Limit::zero_frequency) {
+          EXPECT_GT(previous[m] / -errors[m], 3.0) << "mode " << m;
+        }
+        if (level == 1 && which == LimitGreenFunction::Limit::zero_frequency) previous[m] = -errors[m];
+      }
       EXPECT_TRUE(near_relative(r.added_mass(0, 0), r.added_mass(1, 1), 1e-10));
       // Rotations of a sphere about its centre move no water on the exact sphere; the polyhedron's
       // panels leave a residue that falls with the panel size.
@@ -55,23 +62,28 @@ TEST(PanelMethod, DeeplySubmergedSphereHasHalfItsDisplacedMass) {
   }
 }
 
-// The same first-order convergence: hemisphere A11(0) 7.2 % (64 panels), 4.9 % (256); A33(inf) 3.4 %, 3.5 %,
-// then 2.7 % (576), 2.1 % (1024), 1.5 % (2304).
+// The same second-order convergence: hemisphere A11(0) -3.3 % (64 panels), -0.74 % (256); A33(inf) -5.9 %, -1.42 %
+// (flat self term: +7.2 %, +4.9 %; +3.4 %, +3.5 %).
 TEST(PanelMethod, FloatingHemisphereLimitsAreHalfASphere) {
   const double a = 2.0;
   const double half_sphere = water.rho * pi * a * a * a / 3.0;  // rho V_hemisphere / 2
-  const double bound[2][2] = {{0.079, 0.038}, {0.054, 0.039}};
+  const double bound[2][2] = {{0.037, 0.065}, {0.0082, 0.0157}};
+  double previous[2] = {0.0, 0.0};
   for (int level = 1; level <= refine; ++level) {
     const auto mesh = mesh_hemisphere(a, 4 * level, 16 * level);
     // Zero frequency: a rigid wall at z = 0; surge of the double body is a sphere's translation.
     const auto zero = limit(mesh, LimitGreenFunction::Limit::zero_frequency);
     // Infinite frequency: phi = 0 on z = 0; heave of the double body is a sphere's translation.
     const auto high = limit(mesh, LimitGreenFunction::Limit::infinite_frequency);
-    const double surge = zero.added_mass(0, 0) / half_sphere - 1, heave = high.added_mass(2, 2) / half_sphere - 1;
-    EXPECT_GT(surge, 0.0);
-    EXPECT_LT(surge, bound[level - 1][0]) << "A11(0) " << zero.added_mass(0, 0) / half_sphere;
-    EXPECT_GT(heave, 0.0);
-    EXPECT_LT(heave, bound[level - 1][1]) << "A33(inf) " << high.added_mass(2, 2) / half_sphere;
+    const double errors[2] = {zero.added_mass(0, 0) / half_sphere - 1, high.added_mass(2, 2) / half_sphere - 1};
+    for (int m = 0; m < 2; ++m) {
+      EXPECT_LT(errors[m], 0.0) << "level " << level << " mode " << m;
+      EXPECT_LT(-errors[m], bound[level - 1][m]) << "level " << level << " mode " << m;
+      if (level == 2) {
+        EXPECT_GT(previous[m] / -errors[m], 3.0) << "mode " << m;
+      }
+      previous[m] = -errors[m];
+    }
     EXPECT_DOUBLE_EQ(zero.radiation_damping.norm(), 0.0);
   }
 }

@@ -1,0 +1,29 @@
+// The self term of the normal-velocity equation, consistent with the flux identity of the discrete operator
+// (docs/theory/panel_method.md, "The self term: flat panels on a curved hull").
+//
+// The field of a source sheet on a flat part of a closed surface sends exactly half its flux out through the
+// rest of the surface: integral over S of dphi_j/dn dS = sigma_j A_j / 2 (principal value), for any closed
+// surface, polyhedra with sharp edges included. With the free-surface image the closed surface is the double
+// body (hull and its mirror image in z = 0; a submerged hull is closed by itself and its image's flux through it
+// is zero), so the Rankine part 1/r + 1/r1 of the discrete operator should satisfy, column by column,
+//     sum_i A_i K'_ij = A_j / 2,   K'_ij = -(1/4 pi) n_i . grad integral over panel j of (1/r + 1/r1) at x_i.
+// The one-point (centroid) evaluation of the flux through the panels next to j misses part of it on a curved
+// hull (the kinks between flat panels): a defect of order kappa s, the curvature times the panel size
+// (ln 2 / 2 pi kappa s on a regular polygon), which is the constant-panel method's first-order error. The self
+// term 1/2 + c_j with c_j = 1/2 - (1/A_j) sum_i A_i K'_ij restores the identity; on flat hulls c_j = 0 to
+// round-off. The wave part of G is smooth and not involved; c does not depend on the frequency.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "nami/bem/mesh.hpp"
+#include "rankine.hpp"
+
+namespace nami::bem::detail {
+
+/// c_j [-] for every hull panel (the mesh's panels in order), with the Rankine integrals of `zones`, on `threads`
+/// threads; computed on the representatives of the hull's planes of symmetry and copied to their images.
+std::vector<double> flux_consistent_self_terms(std::span<const Panel> hull, const RankineZones& zones, int threads);
+
+}  // namespace nami::bem::detail
