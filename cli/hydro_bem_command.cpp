@@ -44,7 +44,7 @@ struct BemOptions {
   std::string lid = "auto";
   double lid_depth = 0.0;
   std::string symmetry = "auto";
-  std::string self_term = "flux";
+  std::string self_term = "auto";
   std::string rotation_centre = "0,0,0";
   std::optional<double> mass;
   std::string cog, gyradius;
@@ -253,9 +253,11 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
                   "them; same results, faster) | off (the whole mesh)")
       ->capture_default_str();
   app->add_option("--self-term", o->self_term,
-                  "the panels' self term: flux (corrected so that each panel's source keeps its flux through the closed double "
-                  "body; removes the flat-panel method's first-order error on curved hulls) | flat (1/2 alone, the classical "
-                  "constant-panel method, as capytaine; --case default: the case's hydrodynamics.self_term)")
+                  "the panels' self term: auto (flux unless the hull has a sharp concave edge, such as a column on a pontoon: "
+                  "then flat; the output's self_term attribute says which) | flux (corrected so that each panel's source keeps "
+                  "its flux through the closed double body; removes the flat-panel method's first-order error on curved hulls "
+                  "and at convex edges) | flat (1/2 alone, the classical constant-panel method, as capytaine); --case default: "
+                  "the case's hydrodynamics.self_term")
       ->capture_default_str()
       ->each([o](const std::string&) { o->self_term_given = true; });
   app->add_option("--rotation-centre", o->rotation_centre,

@@ -69,7 +69,7 @@ def to_xarray(sweep):
 
 def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, edge_grading=1.0, depth=float("inf"), rho=1025.0,
         g=9.80665, rotation_centre=(0.0, 0.0, 0.0), threads=0, lid="auto", lid_depth=0.0, symmetry="auto",
-        self_term="flux", mass=None, cog=(0.0, 0.0, 0.0), gyradius=None, near_field=False):
+        self_term="auto", mass=None, cog=(0.0, 0.0, 0.0), gyradius=None, near_field=False):
     """3-D radiation and diffraction by the constant-panel source method, as an xarray.Dataset in capytaine's
     layout: coordinates omega [rad/s], wave_direction [rad] (going-to, counter-clockwise from +x),
     radiating_dof and influenced_dof (Surge, Sway, Heave, Roll, Pitch, Yaw); variables added_mass
@@ -98,10 +98,11 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, e
     hull panel area; docs/verification.md "Issue 10: the lid's depth" for why);
     symmetry "auto" (solve on the planes x = 0 / y = 0 that hull and lid have: the same coefficients to round-off,
     2-16x less work) | "off" (the whole mesh);
-    self_term "flux" (the default: each panel's self term corrected so that the discrete operator keeps the flux
-    identity of its source through the closed double body, which removes the flat-panel method's first-order error on
-    curved hulls; docs/theory/panel_method.md "The self term") | "flat" (1/2 alone, the classical constant-panel
-    method, as capytaine);
+    self_term "auto" (the default: "flux" unless the hull has a sharp concave edge, such as a column standing on a
+    pontoon, then "flat"; the attribute self_term says which) | "flux" (each panel's self term corrected so that the
+    discrete operator keeps the flux identity of its source through the closed double body, which removes the
+    flat-panel method's first-order error on curved hulls and at convex edges; docs/theory/panel_method.md "The self
+    term") | "flat" (1/2 alone, the classical constant-panel method, as capytaine);
     mass [kg] with cog [m] and gyradius (kx, ky, kz) [m] about the centre of gravity for the RAOs.
     Bad input raises nami.InvalidArgument naming the parameter."""
     import json

@@ -78,13 +78,29 @@ LidMode lid_mode_from_string(std::string_view text) {
   check::fail("lid", "-", "auto, on or off", text);
 }
 
-std::string_view to_string(SelfTerm term) { return term == SelfTerm::flux ? "flux" : "flat"; }
+std::string_view to_string(SelfTerm term) {
+  switch (term) {
+    case SelfTerm::automatic: return "auto";
+    case SelfTerm::flux: return "flux";
+    case SelfTerm::flat: return "flat";
+  }
+  return "?";
+}
 
 SelfTerm self_term_from_string(std::string_view text) {
+  if (text == "auto") return SelfTerm::automatic;
   if (text == "flux") return SelfTerm::flux;
   if (text == "flat") return SelfTerm::flat;
-  throw InvalidArgument("self_term must be \"flux\" or \"flat\", got \"" + std::string(text) + "\"");
+  throw InvalidArgument("self_term must be \"auto\", \"flux\" or \"flat\", got \"" + std::string(text) + "\"");
 }
+
+namespace solver {
+// automatic -> flux or flat for this hull.
+SelfTerm resolved_self_term(SelfTerm term, std::span<const Panel> hull) {
+  if (term != SelfTerm::automatic) return term;
+  return detail::has_sharp_concave_edge(hull) ? SelfTerm::flat : SelfTerm::flux;
+}
+}  // namespace solver
 
 bool SolverOptions::IsValid(std::string* why) const {
   auto fail = [&](std::string message) {
@@ -173,7 +189,8 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const double factor = -1.0 / (4.0 * pi);
   // The hull's self terms 1/2 + c_i (SelfTerm::flux, detail/self_term.hpp); the lid is flat: c = 0 there.
   std::vector<double> self_correction(n, 0.0);
-  if (options.self_term == SelfTerm::flux) {
+  result.self_term = self_terms.size() == nb ? SelfTerm::flux : resolved_self_term(options.self_term, mesh.panels);
+  if (result.self_term == SelfTerm::flux) {
     const std::vector<double> computed = self_terms.size() == nb ? std::vector<double>{} : detail::flux_consistent_self_terms(mesh.panels, zones, threads);
     const auto& c = computed.empty() ? self_terms : std::span<const double>(computed);
     std::copy(c.begin(), c.end(), self_correction.begin());
@@ -347,8 +364,8 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
     if ((w == 0.0 || std::isinf(w)) && !env.is_deep())
       check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // The self terms depend on the hull alone: once for every frequency.
-  const std::vector<double> self_terms = options.self_term == SelfTerm::flux
+  // The self terms depend on the hull alone: once for every frequency (none with the flat self term).
+  const std::vector<double> self_terms = solver::resolved_self_term(options.self_term, mesh.panels) == SelfTerm::flux
                                              ? detail::flux_consistent_self_terms(mesh.panels, {options.near_radius, options.far_radius}, threads)
                                              : std::vector<double>{};
   auto one_frequency = [&](double w, const SolverOptions& o) {

@@ -143,6 +143,7 @@ std::map<std::string, std::string> attributes(const bem::BemResults& r, const Be
   std::string lid_panels;
   for (const auto& f : r.frequencies) lid_panels += (lid_panels.empty() ? "" : ", ") + std::to_string(f.lid_panels);
   a["lid_panels_per_omega"] = lid_panels;
+  a["self_term"] = r.frequencies.empty() ? std::string(bem::to_string(r.options.self_term)) : std::string(bem::to_string(r.frequencies.front().self_term));
   for (const auto& [k, v] : extra) a[k] = v;
   return a;
 }

@@ -678,7 +678,7 @@ void read_hydrodynamics(Section& s, CaseHydrodynamics& h, const std::filesystem:
     try {
       return bem::self_term_from_string(h.self_term);
     } catch (const InvalidArgument&) {
-      throw InvalidArgument(s.key_path("self_term") + " [-] must be flux or flat, got " + h.self_term);
+      throw InvalidArgument(s.key_path("self_term") + " [-] must be auto, flux or flat, got " + h.self_term);
     }
   });
   if (file) {

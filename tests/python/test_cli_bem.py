@@ -125,4 +125,10 @@ def test_self_term_flag_and_case_key(tmp_path):
     assert from_case == added_mass(*common, "--self-term", "flat")
     assert from_case != added_mass(*common, "--self-term", "flux")
     r = run(*BASE, "--omega", "1", "--self-term", "curved")
-    assert r.returncode != 0 and 'self_term must be "flux" or "flat", got "curved"' in r.stderr
+    assert r.returncode != 0 and 'self_term must be "auto", "flux" or "flat", got "curved"' in r.stderr
+    # auto: flux on the hemisphere, flat on the semi-submersible (columns standing on the pontoon: concave edges)
+    assert added_mass(*BASE, "--self-term", "auto") == flux
+    case_auto = tmp_path / "semisub_auto.toml"
+    case_auto.write_text(text)
+    auto_case = ["hydro", "bem", "--case", str(case_auto), "--panel-size", "40", "--depth", "inf"]
+    assert added_mass(*auto_case) == from_case

@@ -47,10 +47,12 @@ LidMode lid_mode_from_string(std::string_view text);
 
 /// The self term of the normal-velocity equation: flux = 1/2 + c_i, c restoring the discrete flux identity of
 /// each panel's source through the closed double body (detail/self_term.hpp; removes the flat-panel method's
-/// first-order error on curved hulls); flat = 1/2 alone, the classical constant-panel method (capytaine's).
-enum class SelfTerm { flux, flat };
+/// first-order error on curved hulls and at convex edges); flat = 1/2 alone, the classical constant-panel method
+/// (capytaine's); automatic = flux unless the hull has a sharp concave edge (a column standing on a pontoon), where
+/// the flux term was measured wrong (docs/theory/panel_method.md "The self term").
+enum class SelfTerm { automatic, flux, flat };
 std::string_view to_string(SelfTerm term);
-/// "flux" or "flat"; throws InvalidArgument naming the value.
+/// "auto", "flux" or "flat"; throws InvalidArgument naming the value.
 SelfTerm self_term_from_string(std::string_view text);
 
 struct SolverOptions {
@@ -62,7 +64,7 @@ struct SolverOptions {
   SymmetryMode symmetry = SymmetryMode::automatic;
   double lid_panel_size = 0.0;      ///< [m]; 0: the square root of the mean hull panel area
   double lid_depth = 0.0;           ///< lid plane at z = -lid_depth [m]; 0: a quarter of the lid panel size
-  SelfTerm self_term = SelfTerm::flux;
+  SelfTerm self_term = SelfTerm::automatic;
   int wave_quadrature = 1;          ///< Gauss points per direction for G_wave [-]: 1 (centroid) or 2 (2 x 2)
   double near_radius = 4.0;         ///< exact 1/r integrals within this many panel radii [-]
   double far_radius = 10.0;         ///< one-point 1/r beyond this many panel radii [-] (2 x 2 Gauss between)
@@ -102,6 +104,7 @@ struct FrequencyResult {
   Eigen::MatrixXd drift_force_near_field_fixed, drift_force_near_field;
   bool lid_used = false;
   std::size_t lid_panels = 0;
+  SelfTerm self_term = SelfTerm::flat;  ///< the self term used (flux or flat)
   bool symmetry_x = false;  ///< solved on the plane of symmetry x = 0
   bool symmetry_y = false;  ///< solved on the plane of symmetry y = 0
 };

@@ -89,7 +89,7 @@ struct CaseHydrodynamics {
   double edge_grading = 1.0;        ///< bem: panels graded toward sharp edges [-] in [0, 1] (bem::MeshOptions)
   std::string lid = "auto";         ///< bem: irregular-frequency lid, bem::LidMode name: auto | on | off
   double lid_depth = 0.0;           ///< bem: the lid's plane at z = -lid_depth [m] >= 0; 0: automatic (bem::SolverOptions)
-  std::string self_term = "flux";   ///< bem: the panels' self term, bem::SelfTerm name: flux | flat
+  std::string self_term = "auto";   ///< bem: the panels' self term, bem::SelfTerm name: auto | flux | flat
   bool deep_water = false;          ///< bem: solve in infinite depth whatever environment.depth_m (stated in the outputs)
   std::filesystem::path file;       ///< import: the capytaine NetCDF; wamit: the files' prefix (PREFIX.1 ...);
                                     ///< resolved against the case's folder

@@ -14,6 +14,7 @@
 // round-off. The wave part of G is smooth and not involved; c does not depend on the frequency.
 #pragma once
 
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -25,5 +26,10 @@ namespace nami::bem::detail {
 /// c_j [-] for every hull panel (the mesh's panels in order), with the Rankine integrals of `zones`, on `threads`
 /// threads; computed on the representatives of the hull's planes of symmetry and copied to their images.
 std::vector<double> flux_consistent_self_terms(std::span<const Panel> hull, const RankineZones& zones, int threads);
+
+/// True when two panels sharing an edge meet at a sharp concave (re-entrant) edge: their normals more than
+/// `angle` [rad] apart and each panel's centroid on the fluid side of the other's plane (a column standing on a
+/// pontoon). SelfTerm::automatic takes the flat self term on such hulls.
+bool has_sharp_concave_edge(std::span<const Panel> hull, double angle = 0.25 * std::numbers::pi);
 
 }  // namespace nami::bem::detail

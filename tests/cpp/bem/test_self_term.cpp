@@ -88,3 +88,22 @@ TEST(SelfTerm, RemovesTheFirstOrderDefectOfAUniformSourceOnASphere) {
 
 }  // namespace test_self_term
 }  // namespace nami::bem::detail
+
+namespace nami::bem::detail {
+namespace test_self_term {
+
+// SelfTerm::automatic takes the flux term on convex-edged hulls and the flat one where a column stands on a pontoon
+// (the re-entrant edge where the flux term was measured wrong: docs/verification.md "The self term").
+TEST(SelfTerm, ConcaveEdgesAreFound) {
+  EXPECT_FALSE(has_sharp_concave_edge(mesh_sphere(1.0, {0, 0, -3}, 8, 16).panels));
+  EXPECT_FALSE(has_sharp_concave_edge(mesh_hemisphere(1.0, 4, 16).panels));
+  EXPECT_FALSE(has_sharp_concave_edge(mesh_shape("cylinder:1,0.5", 0.2).panels));
+  EXPECT_FALSE(has_sharp_concave_edge(mesh_shape("box:4,2,1", 0.5).panels));
+  hydro::Body body;
+  body.boxes.push_back({"pontoon", 1.0, 0.5, 0.0, 8.0, 4.0, 2.0});
+  body.cylinders.push_back({"column", 3.0, 1.0, 2.0, 2.0, 4.0});
+  EXPECT_TRUE(has_sharp_concave_edge(mesh_body(body, 4.0, {1.0}).panels));
+}
+
+}  // namespace test_self_term
+}  // namespace nami::bem::detail

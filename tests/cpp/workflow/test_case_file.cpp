@@ -319,7 +319,7 @@ TEST(CaseFile, HydrodynamicsAndStatisticsKeys) {
   EXPECT_EQ(b.hydrodynamics.edge_grading, 0.5);
   EXPECT_EQ(b.hydrodynamics.lid, "off");
   EXPECT_NEAR(b.hydrodynamics.lid_depth, 0.25, 1e-15);
-  EXPECT_EQ(d.hydrodynamics.self_term, "flux");
+  EXPECT_EQ(d.hydrodynamics.self_term, "auto");
   EXPECT_EQ(parse_case(std::string(minimal) + "[hydrodynamics]\nmethod = \"bem\"\nself_term = \"flat\"\n", "case.toml").hydrodynamics.self_term, "flat");
   // Every new key: unknown, wrong type, missing unit, out of range, NaN; each names the key and its line.
   const std::string m(minimal);
@@ -334,7 +334,7 @@ TEST(CaseFile, HydrodynamicsAndStatisticsKeys) {
   expect_error(m + "[hydrodynamics]\nmethod = \"bem\"\nedge_grading = nan\n", 22, "hydrodynamics.edge_grading [-] must be in [0, 1]");
   expect_error(m + "[hydrodynamics]\nmethod = \"bem\"\nlid = \"maybe\"\n", 22, "hydrodynamics.lid [-] must be auto, on or off, got maybe");
   expect_error(m + "[hydrodynamics]\nmethod = \"bem\"\nlid_depth_m = -1.0\n", 22, "hydrodynamics.lid_depth_m [m] must be >= 0");
-  expect_error(m + "[hydrodynamics]\nmethod = \"bem\"\nself_term = \"curved\"\n", 22, "hydrodynamics.self_term [-] must be flux or flat, got curved");
+  expect_error(m + "[hydrodynamics]\nmethod = \"bem\"\nself_term = \"curved\"\n", 22, "hydrodynamics.self_term [-] must be auto, flux or flat, got curved");
   expect_error(m + edit(hydro, "modes = 12", "modes = -1"), 22, "hydrodynamics.modes [-] must be an integer in [0, 96], got -1");
   expect_error(m + edit(hydro, "modes = 12", "modes = 200"), 22, "hydrodynamics.modes [-] must be an integer in [0, 96]");
   expect_error(m + edit(hydro, "modes = 12", "modes = 2.5"), 22, "hydrodynamics.modes must be an integer, got a number");
@@ -368,7 +368,7 @@ TEST(CaseFile, PanelSolverKeysReachTheMeshAndTheSolver) {
   EXPECT_EQ(options.lid, bem::LidMode::on);
   EXPECT_EQ(options.lid_depth, 0.3);
   EXPECT_EQ(case_solver_options(parse_case(minimal, "case.toml")).lid, bem::LidMode::automatic);
-  EXPECT_EQ(case_solver_options(parse_case(minimal, "case.toml")).self_term, bem::SelfTerm::flux);
+  EXPECT_EQ(case_solver_options(parse_case(minimal, "case.toml")).self_term, bem::SelfTerm::automatic);
   EXPECT_EQ(case_solver_options(parse_case(std::string(minimal) + "[hydrodynamics]\nmethod = \"bem\"\nself_term = \"flat\"\n", "case.toml")).self_term,
             bem::SelfTerm::flat);
 }
