@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "detail/dense_lu.hpp"
-#include "detail/self_term.hpp"
 #include "detail/format.hpp"
 #include "detail/rankine.hpp"
+#include "detail/self_term.hpp"
 #include "detail/symmetric_solve.hpp"
 #include "detail/threads.hpp"
 #include "nami/bem/body_mesh.hpp"
