@@ -10,11 +10,12 @@
 // The one-point (centroid) evaluation of the flux through the panels next to j misses part of it on a curved
 // hull (the kinks between flat panels): a defect of order kappa s, the curvature times the panel size
 // (ln 2 / 2 pi kappa s on a regular polygon), which is the constant-panel method's first-order error. The self
-// term 1/2 + c_j with c_j = 1/2 - (1/A_j) sum_i A_i K'_ij restores the identity. On a flat face c_j comes from the
-// receivers across the face's edges only (coplanar panels exchange no flux); at convex edges it was measured to
-// help (a box's values at 500 panels as close as the flat term's at 8000), at sharp concave edges to hurt (a column on a pontoon: the heave added mass 30 %
-// off), so SelfTerm::automatic takes the flat term on hulls with those (has_sharp_concave_edge). The wave part of G
-// is smooth and not involved; c does not depend on the frequency.
+// term 1/2 + c_j with c_j = 1/2 - (1/A_j) sum_i A_i K'_ij restores the identity. On a flat face c_j comes from
+// the receivers across the face's edges only (coplanar panels exchange no flux). At convex edges it was measured
+// to help (a box's values at 500 panels as close as the flat term's at 8000), at sharp concave edges to hurt (a
+// column on a pontoon: the heave added mass 30 % off), so SelfTerm::automatic takes the flat term on hulls with
+// those (has_sharp_concave_edge). The wave part of G is smooth and not involved; c does not depend on the
+// frequency.
 #pragma once
 
 #include <numbers>
