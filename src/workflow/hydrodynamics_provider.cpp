@@ -82,13 +82,17 @@ class BemProvider : public HydrodynamicsProvider {
     const std::string depth = env.is_deep() ? std::string("infinite depth (hydrodynamics.deep_water = true: the case's depth ") +
                                                   check::format_number(c.environment.depth) + " m is not used)"
                                             : "finite depth " + check::format_number(env.depth) + " m";
+    // The self term used (auto: flat on hulls with sharp concave edges, flux otherwise; bem::SelfTerm).
+    const std::string self_term =
+        results.frequencies.empty() ? std::string(bem::to_string(options.self_term)) : std::string(bem::to_string(results.frequencies.front().self_term));
     std::string method = "3-D panel method (nami::bem, constant panels, " + std::to_string(mesh.size()) + " hull panels of about " +
                          check::format_number(c.hydrodynamics.panel_size > 0 ? c.hydrodynamics.panel_size : 0.0) +
-                         " m, lid " + std::string(bem::to_string(options.lid)) + ") in " + depth +
+                         " m, lid " + std::string(bem::to_string(options.lid)) + ", self term " + self_term + ") in " + depth +
                          "; rotation centre at G; far-field (Kochin) mean drift";
     if (!(c.hydrodynamics.panel_size > 0)) {
       method = "3-D panel method (nami::bem, constant panels, " + std::to_string(mesh.size()) +
-               " hull panels, size the largest extent / 20, lid " + std::string(bem::to_string(options.lid)) + ") in " + depth +
+               " hull panels, size the largest extent / 20, lid " + std::string(bem::to_string(options.lid)) + ", self term " +
+               self_term + ") in " + depth +
                "; rotation centre at G; far-field (Kochin) mean drift";
     }
     return tables_from_coefficients(c, std::move(results), mesh, "bem", method);
