@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "detail/panel_quadrature.hpp"
+#include "detail/vertex_key.hpp"
 #include "nami/core/error.hpp"
 
 namespace nami::bem {
@@ -123,10 +124,7 @@ std::string where(std::size_t index, const std::string& name) {
   return detail::format("mesh{} panel {}", name.empty() ? "" : " '" + name + "'", index + 1);
 }
 
-// A position key for matching vertices: coordinates rounded to `tolerance`.
-std::tuple<long long, long long, long long> key(const Eigen::Vector3d& x, double tolerance) {
-  return {std::llround(x.x() / tolerance), std::llround(x.y() / tolerance), std::llround(x.z() / tolerance)};
-}
+using detail::vertex_key;
 
 }  // namespace
 
@@ -153,10 +151,10 @@ void check_mesh(const Mesh& mesh, double tolerance, double area_tolerance) {
                                           where(i, mesh.name), k + 1, mesh.panels[i].vertices[k].z()));
   }
   // Duplicated panels: the same centroid (to a fraction of the panel size) and the same area.
-  std::map<std::tuple<long long, long long, long long>, std::size_t> seen;
+  std::map<detail::VertexKey, std::size_t> seen;
   const double length = std::sqrt(mean_area);
   for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
-    const auto [it, inserted] = seen.emplace(key(geometry[i].centroid, 1e-6 * length), i);
+    const auto [it, inserted] = seen.emplace(vertex_key(geometry[i].centroid, 1e-6 * length), i);
     if (!inserted && std::abs(geometry[it->second].area - geometry[i].area) <= 1e-6 * geometry[i].area)
       throw InvalidArgument(detail::format("{}: duplicates panel {} (same centroid and area)", where(i, mesh.name), it->second + 1));
   }
@@ -168,13 +166,13 @@ void check_mesh(const Mesh& mesh, double tolerance, double area_tolerance) {
   // A panel whose edges run the same way as its neighbours' (a shared edge is traversed in opposite
   // directions by two consistently oriented panels) has its normal flipped; name the one with most such edges.
   const double vertex_tolerance = 1e-6 * length;
-  using Key = std::tuple<long long, long long, long long>;
+  using Key = detail::VertexKey;
   std::map<std::pair<Key, Key>, std::size_t> directed;
   std::vector<int> conflicts(mesh.panels.size(), 0);
   for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
     const auto& p = mesh.panels[i];
     for (int k = 0; k < p.vertex_count; ++k) {
-      const auto edge = std::make_pair(key(p.vertices[k], vertex_tolerance), key(p.vertices[(k + 1) % p.vertex_count], vertex_tolerance));
+      const auto edge = std::make_pair(vertex_key(p.vertices[k], vertex_tolerance), vertex_key(p.vertices[(k + 1) % p.vertex_count], vertex_tolerance));
       const auto [it, inserted] = directed.emplace(edge, i);
       if (!inserted) {
         ++conflicts[i];
@@ -196,10 +194,10 @@ void check_mesh(const Mesh& mesh, double tolerance, double area_tolerance) {
       const auto& a = p.vertices[k];
       const auto& b = p.vertices[(k + 1) % p.vertex_count];
       if (std::abs(a.z()) > tolerance || std::abs(b.z()) > tolerance) continue;
-      auto& from = balance[key(a, vertex_tolerance)];
+      auto& from = balance[vertex_key(a, vertex_tolerance)];
       from.first += 1;
       from.second = i;
-      auto& to = balance[key(b, vertex_tolerance)];
+      auto& to = balance[vertex_key(b, vertex_tolerance)];
       to.first -= 1;
       to.second = i;
     }

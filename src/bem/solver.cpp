@@ -189,11 +189,12 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const double factor = -1.0 / (4.0 * pi);
   // The hull's self terms 1/2 + c_i (SelfTerm::flux, detail/self_term.hpp); the lid is flat: c = 0 there.
   std::vector<double> self_correction(n, 0.0);
-  result.self_term = self_terms.size() == nb ? SelfTerm::flux : resolved_self_term(options.self_term, mesh.panels);
+  result.self_term = resolved_self_term(options.self_term, mesh.panels);
   if (result.self_term == SelfTerm::flux) {
-    const std::vector<double> computed = self_terms.size() == nb ? std::vector<double>{} : detail::flux_consistent_self_terms(mesh.panels, zones, threads);
-    const auto& c = computed.empty() ? self_terms : std::span<const double>(computed);
-    std::copy(c.begin(), c.end(), self_correction.begin());
+    if (self_terms.size() == nb)
+      std::copy(self_terms.begin(), self_terms.end(), self_correction.begin());
+    else
+      std::ranges::copy(detail::flux_consistent_self_terms(mesh.panels, zones, threads), self_correction.begin());
   }
   // The integrals over panel j of 1/r + image/r1 and of their gradient at the centroid of panel i (exact or
   // approximated by zones, rankine.hpp).
@@ -364,8 +365,10 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
     if ((w == 0.0 || std::isinf(w)) && !env.is_deep())
       check::fail("omega", "rad/s", "finite and > 0 in finite depth (the limits 0 and inf are deep-water only)", w);
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // The self terms depend on the hull alone: once for every frequency (none with the flat self term).
-  const std::vector<double> self_terms = solver::resolved_self_term(options.self_term, mesh.panels) == SelfTerm::flux
+  // The self term depends on the hull alone: chosen and (flux) computed once for every frequency.
+  SolverOptions resolved = options;
+  resolved.self_term = solver::resolved_self_term(options.self_term, mesh.panels);
+  const std::vector<double> self_terms = resolved.self_term == SelfTerm::flux
                                              ? detail::flux_consistent_self_terms(mesh.panels, {options.near_radius, options.far_radius}, threads)
                                              : std::vector<double>{};
   auto one_frequency = [&](double w, const SolverOptions& o) {
@@ -377,13 +380,13 @@ BemResults solve(const Mesh& mesh, std::span<const double> omegas, std::span<con
     return solve_frequency(mesh, *g, wave_directions, env, o, self_terms);
   };
   if (threads == 1 || omegas.size() < static_cast<std::size_t>(threads)) {
-    for (double w : omegas) out.frequencies.push_back(one_frequency(w, options));
+    for (double w : omegas) out.frequencies.push_back(one_frequency(w, resolved));
     return out;
   }
   // At least as many frequencies as threads: the frequencies in parallel, one thread each (the same results: a
   // solve does not depend on its thread count; memory: one frequency's matrices per thread). One LAPACK thread
   // set here, around the parallel region (detail::LapackThreads), and errors carried back to this thread.
-  SolverOptions single = options;
+  SolverOptions single = resolved;
   single.threads = 1;
   std::vector<FrequencyResult> results(omegas.size());
   std::vector<std::exception_ptr> errors(omegas.size());

@@ -121,7 +121,7 @@ struct BemResults {
 /// Solves radiation and diffraction at one frequency with the Green function `green`. Headings are
 /// ignored at omega = +inf (no incident wave: the exciting forces are 0).
 /// `self_terms`: the c_i of SelfTerm::flux computed beforehand for this mesh and options (solve() does it once for
-/// all frequencies); empty: computed here.
+/// all frequencies), used when the self term resolves to flux; empty: computed here.
 FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, std::span<const double> wave_directions,
                                 const Environment& environment, const SolverOptions& options,
                                 std::span<const double> self_terms = {});

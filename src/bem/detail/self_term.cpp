@@ -1,12 +1,13 @@
 #include "self_term.hpp"
 
-#include <array>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "nami/bem/symmetry.hpp"
 #include "nami/core/constants.hpp"
 #include "threads.hpp"
+#include "vertex_key.hpp"
 
 namespace nami::bem::detail {
 
@@ -39,36 +40,28 @@ std::vector<double> flux_consistent_self_terms(std::span<const Panel> hull, cons
 }
 
 bool has_sharp_concave_edge(std::span<const Panel> hull, double angle) {
-  double extent = 0.0;
-  for (const auto& p : hull)
-    for (int k = 0; k < p.vertex_count; ++k) extent = std::max(extent, p.vertices[k].cwiseAbs().maxCoeff());
-  const double quantum = 1e-9 * std::max(extent, 1e-300);
-  auto key = [&](const Eigen::Vector3d& v) {
-    return std::array<long long, 3>{std::llround(v.x() / quantum), std::llround(v.y() / quantum), std::llround(v.z() / quantum)};
-  };
-  // Edges (their two end vertices, ordered) and the panels along them.
-  std::map<std::array<long long, 6>, std::vector<std::size_t>> at_edge;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const int m = hull[i].vertex_count;
-    for (int k = 0; k < m; ++k) {
-      auto a = key(hull[i].vertices[k]), b = key(hull[i].vertices[(k + 1) % m]);
-      if (a == b) continue;
-      if (b < a) std::swap(a, b);
-      at_edge[{a[0], a[1], a[2], b[0], b[1], b[2]}].push_back(i);
-    }
-  }
   std::vector<PanelGeometry> geometry;
   geometry.reserve(hull.size());
-  for (const auto& p : hull) geometry.push_back(panel_geometry(p));
+  double mean_area = 0.0;
+  for (const auto& p : hull) {
+    geometry.push_back(panel_geometry(p));
+    mean_area += geometry.back().area / static_cast<double>(hull.size());
+  }
+  // The panel along each directed edge; its neighbour runs the same edge the other way (check_mesh's convention
+  // and tolerance).
+  const double tolerance = 1e-6 * std::sqrt(mean_area);
+  std::map<std::pair<VertexKey, VertexKey>, std::size_t> along;
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    for (int k = 0; k < hull[i].vertex_count; ++k)
+      along.emplace(std::pair{vertex_key(hull[i].vertices[k], tolerance), vertex_key(hull[i].vertices[(k + 1) % hull[i].vertex_count], tolerance)}, i);
   const double min_cos = std::cos(angle);
-  for (const auto& [edge, list] : at_edge)
-    for (std::size_t a = 0; a < list.size(); ++a)
-      for (std::size_t b = a + 1; b < list.size(); ++b) {
-        const auto &gi = geometry[list[a]], &gj = geometry[list[b]];
-        if (gi.normal.dot(gj.normal) < min_cos && (gi.centroid - gj.centroid).dot(gj.normal) > 0 &&
-            (gj.centroid - gi.centroid).dot(gi.normal) > 0)
-          return true;
-      }
+  for (const auto& [edge, i] : along) {
+    const auto other = along.find({edge.second, edge.first});
+    if (other == along.end() || edge.first == edge.second) continue;
+    const auto &gi = geometry[i], &gj = geometry[other->second];
+    if (gi.normal.dot(gj.normal) < min_cos && (gi.centroid - gj.centroid).dot(gj.normal) > 0 && (gj.centroid - gi.centroid).dot(gi.normal) > 0)
+      return true;
+  }
   return false;
 }
 

@@ -1,0 +1,16 @@
+// A position key for matching the vertices of different panels: coordinates rounded to a tolerance [m].
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <tuple>
+
+namespace nami::bem::detail {
+
+using VertexKey = std::tuple<long long, long long, long long>;
+
+inline VertexKey vertex_key(const Eigen::Vector3d& x, double tolerance) {
+  return {std::llround(x.x() / tolerance), std::llround(x.y() / tolerance), std::llround(x.z() / tolerance)};
+}
+
+}  // namespace nami::bem::detail
