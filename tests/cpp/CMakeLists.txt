@@ -23,3 +23,5 @@ foreach(module core waves spectra response hydro bem ship simulate buoy io workf
       DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+# io's classic-header test writes its files with netCDF-C itself (a private dependency of nami).
+target_link_libraries(nami_tests_io PRIVATE netCDF::netcdf)

@@ -107,6 +107,30 @@ TEST(FuzzRegressions, ClassicHeaderWithCountsBeyondTheFileIsRefusedAtOnce) {
   }
 }
 
+// CI's fuzz_cdip (2026-12-18): a variable of type code 12 (string, which netCDF-C accepts in a classic
+// header but has no size for) made nc_open divide by its size of 0, SIGFPE in NC_check_vlen; ncdump
+// crashes on the file too. The input is the classic seed with its first variable's type set to 12.
+TEST(FuzzRegressions, ClassicVariableOfStringTypeIsRefusedBeforeNetcdfDividesByItsSize) {
+  try {
+    io::NetcdfFile file(inputs_dir / "cdip" / "classic_variable_of_string_type.nc");
+    FAIL() << "opened";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("type code 12, not a type of CDF-1"), std::string::npos) << e.what();
+  }
+}
+
+// fuzz_cdip: a classic file that ends inside a variable's entry (858 bytes) made nc_open take that
+// variable's dimension count from beyond the end and allocate 6.7 GB (libFuzzer's malloc limit). The
+// header check used to stop where the bytes ran out; inside a whole file that is now the problem named.
+TEST(FuzzRegressions, ClassicHeaderEndingInsideTheFileIsRefused) {
+  try {
+    io::NetcdfFile file(inputs_dir / "cdip" / "classic_header_ends_inside_a_variable.nc");
+    FAIL() << "opened";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file ends inside the header"), std::string::npos) << e.what();
+  }
+}
+
 // fuzz_ndbc_summary (UBSan): a year of 7.8e53 was converted to int, undefined behaviour. Whole-number
 // fields are range-checked first: an InvalidArgument naming the line and the column.
 TEST(FuzzRegressions, NdbcSummaryDateFieldBeyondIntIsAnInvalidArgument) {
