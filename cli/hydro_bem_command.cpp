@@ -46,6 +46,7 @@ struct BemOptions {
   std::string symmetry = "auto";
   std::string self_term = "auto";
   std::string rotation_centre = "0,0,0";
+  bool rotation_centre_given = false;
   std::optional<double> mass;
   std::string cog, gyradius;
   std::string format = "text", output;
@@ -172,8 +173,12 @@ int run_bem(const BemOptions& o) {
     rigid = body;
   }
   bem::SolverOptions options;
-  const auto c = triple(o.rotation_centre, "--rotation-centre", "m");
-  options.rotation_centre = {c[0], c[1], c[2]};
+  if (o.rotation_centre_given || !case_options) {
+    const auto c = triple(o.rotation_centre, "--rotation-centre", "m");
+    options.rotation_centre = {c[0], c[1], c[2]};
+  } else {
+    options.rotation_centre = case_options->rotation_centre;  // the case's G, as `nami run` solves
+  }
   options.threads = o.threads;
   options.lid = o.lid_given || !case_options ? bem::lid_mode_from_string(o.lid) : case_options->lid;
   options.lid_depth = o.lid_depth_given || !case_options ? o.lid_depth : case_options->lid_depth;
@@ -261,8 +266,9 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
       ->capture_default_str()
       ->each([o](const std::string&) { o->self_term_given = true; });
   app->add_option("--rotation-centre", o->rotation_centre,
-                  "x,y,z [m] of the rotations (mesh frame; with --case too: give the case's G to match `nami run`, which solves about G)")
-      ->capture_default_str();
+                  "x,y,z [m] of the rotations (mesh frame); --case default: the case's centre of gravity G, as `nami run` solves")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->rotation_centre_given = true; });
   app->add_option("--mass", o->mass, "body mass [kg] for RAOs (with --cog and --gyradius)");
   app->add_option("--cog", o->cog, "centre of gravity x,y,z [m] (mesh frame; default 0,0,0)");
   app->add_option("--gyradius", o->gyradius, "radii of gyration kx,ky,kz about the centre of gravity [m]");

@@ -74,8 +74,7 @@ class BemProvider : public HydrodynamicsProvider {
     const bem::Mesh mesh = case_mesh(c);
     Environment env = c.environment;
     if (c.hydrodynamics.deep_water) env.depth = infinite_depth;
-    bem::SolverOptions options = case_solver_options(c);
-    options.rotation_centre = case_rigid_body(c).centre_of_gravity;
+    const bem::SolverOptions options = case_solver_options(c);
     const auto omega = case_omegas(c);
     const auto directions = case_directions(c);
     bem::BemResults results = bem::solve(mesh, omega, directions, env, options);
@@ -233,7 +232,13 @@ bem::SolverOptions case_solver_options(const Case& c) {
   options.lid = bem::lid_mode_from_string(c.hydrodynamics.lid);
   options.lid_depth = c.hydrodynamics.lid_depth;
   options.self_term = bem::self_term_from_string(c.hydrodynamics.self_term);
+  options.rotation_centre = case_centre_of_gravity(c);
   return options;
+}
+
+Eigen::Vector3d case_centre_of_gravity(const Case& c) {
+  const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
+  return {report.stability.xg, report.stability.yg, report.stability.kg - report.draft};
 }
 
 std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c) {
@@ -244,7 +249,7 @@ std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c) {
   if (!roll || !pitch) return std::nullopt;
   bem::RigidBody body;
   body.mass = s.mass;
-  body.centre_of_gravity = {s.xg, s.yg, s.kg - report.draft};
+  body.centre_of_gravity = case_centre_of_gravity(c);
   body.inertia.diagonal() << *roll, *pitch, *roll + *pitch;
   if (c.mooring) body.mooring_stiffness(0, 0) = body.mooring_stiffness(1, 1) = c.mooring->stiffness;
   return body;

@@ -89,7 +89,8 @@ CLI = os.environ.get("NAMI_CLI")
 @pytest.mark.skipif(not CLI, reason="NAMI_CLI is not set (the CLI was not built)")
 def test_wamit_provider_reproduces_the_panel_solvers_raos(coarse_run, tmp_path):
     """`nami hydro bem --format wamit` on the same case, mesh, frequencies and headings, read back by
-    hydrodynamics.method = "wamit": the RAOs equal the 3-D provider's to the files' 7 significant digits."""
+    hydrodynamics.method = "wamit": the RAOs equal the 3-D provider's to the files' 7 significant digits.
+    No --rotation-centre: with --case the CLI solves about the case's G, as the main job does."""
     out, _ = coarse_run
     bem = netCDF4.Dataset(out / "results.nc")
     omega = np.asarray(bem["omega"][:])
@@ -100,7 +101,7 @@ def test_wamit_provider_reproduces_the_panel_solvers_raos(coarse_run, tmp_path):
     prefix = tmp_path / "semi"
     betas = ",".join(str(15 * k) for k in range(24))  # the 24 relative headings' wave directions (180 - chi)
     subprocess.run([CLI, "hydro", "bem", "--case", str(case), "--panel-size", "60", "--omega", ",".join(repr(float(w)) for w in omega),
-                    "--headings-deg", betas, "--rotation-centre", f"0,0,{g_z!r}", "--format", "wamit", "-o", str(prefix)],
+                    "--headings-deg", betas, "--format", "wamit", "-o", str(prefix)],
                    check=True, capture_output=True)
     text = coarse_text().replace('method = "bem"', f'method = "wamit"\nfile = "{prefix}"\nreference_point_m = [0.0, 0.0, {g_z!r}]')
     wamit_out = tmp_path / "out"

@@ -65,9 +65,12 @@ double wave_direction(double relative_heading);
 /// overrides the case's hydrodynamics.edge_grading.
 bem::Mesh case_mesh(const Case& c, double panel_size = 0.0, std::optional<double> edge_grading = std::nullopt);
 
-/// The case's panel-solver options: the lid (hydrodynamics.lid, lid_depth_m) and the self term (self_term); the rest bem::SolverOptions' defaults
-/// (the main job then puts the rotation centre at G, `nami hydro bem --case` at --rotation-centre).
+/// The case's panel-solver options: the lid (hydrodynamics.lid, lid_depth_m), the self term (self_term) and the
+/// rotation centre at the case's centre of gravity (as the main job solves; `nami hydro bem --case` too unless
+/// --rotation-centre is given); the rest bem::SolverOptions' defaults.
 bem::SolverOptions case_solver_options(const Case& c);
+/// The case's centre of gravity G in the mesh frame [m]: (xg, yg, KG - draft), z up from the still water line.
+Eigen::Vector3d case_centre_of_gravity(const Case& c);
 /// The case's mass properties in the mesh frame: mass, centre of gravity, inertia about G with the roll and
 /// pitch inertia of the hydrostatics and yaw taken as their sum (a flat body's, stated in the outputs), the
 /// mooring stiffness in surge and sway when the case has one. Throws InvalidArgument when the hydrostatics
