@@ -45,6 +45,7 @@ struct BemOptions {
   double lid_depth = 0.0;
   std::string symmetry = "auto";
   std::string self_term = "auto";
+  std::string hull_velocity = "auto";
   std::string rotation_centre = "0,0,0";
   bool rotation_centre_given = false;
   std::optional<double> mass;
@@ -185,6 +186,7 @@ int run_bem(const BemOptions& o) {
   options.symmetry = bem::symmetry_mode_from_string(o.symmetry);
   options.self_term = o.self_term_given || !case_options ? bem::self_term_from_string(o.self_term) : case_options->self_term;
   options.hull_flow = o.near_field;
+  options.hull_velocity = bem::hull_velocity_from_string(o.hull_velocity);
   const auto omegas = omega_list(o.omega);
   auto directions = parse_grid(o.headings_deg, "--headings-deg", "deg");
   for (double& d : directions) d *= deg;
@@ -276,7 +278,14 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
                "also the near-field mean drift by pressure integration with the waterline term (Pinkster 1980) in all six dofs "
                "[N/m^2, N m/m^2 per unit wave amplitude squared, moments about the rotation centre]: drift_force_near_field_fixed "
                "of the fixed body and, with --mass, drift_force_near_field of the freely floating body (its rotation completed "
-               "to second order about the rotation centre); keeps the hull flow (about 2.5 times the memory)");
+               "to second order about the rotation centre)");
+  app->add_option("--hull-velocity", o->hull_velocity,
+                  "the fluid velocity on the hull behind --near-field: auto (gradient on a hull without sharp edges solved with "
+                  "the flux self term, sources otherwise; the output's hull_velocity attribute says which) | gradient (the "
+                  "boundary condition's normal part and the least-squares tangential gradient of the panels' potentials: "
+                  "brings the near field to the far field at about 0.1 % from 256 hemisphere panels) | sources (the source "
+                  "distribution's velocity, first order on curved hulls; also used next to sharp edges by gradient)")
+      ->capture_default_str();
   app->add_option("--format", o->format,
                   "text | json (xarray dict) | csv | netcdf (capytaine layout; needs -o) | wamit (WAMIT v7 numeric files PREFIX.1, .2 "
                   "Haskind, .3 pressure, .4 RAOs, .8 momentum drift, .9 pressure drift (--near-field; floating with --mass), .hst (with mass); needs -o PREFIX)")

@@ -69,7 +69,7 @@ def to_xarray(sweep):
 
 def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, edge_grading=1.0, depth=float("inf"), rho=1025.0,
         g=9.80665, rotation_centre=(0.0, 0.0, 0.0), threads=0, lid="auto", lid_depth=0.0, symmetry="auto",
-        self_term="auto", mass=None, cog=(0.0, 0.0, 0.0), gyradius=None, near_field=False):
+        self_term="auto", mass=None, cog=(0.0, 0.0, 0.0), gyradius=None, near_field=False, hull_velocity="auto"):
     """3-D radiation and diffraction by the constant-panel source method, as an xarray.Dataset in capytaine's
     layout: coordinates omega [rad/s], wave_direction [rad] (going-to, counter-clockwise from +x),
     radiating_dof and influenced_dof (Surge, Sway, Heave, Roll, Pitch, Yaw); variables added_mass
@@ -84,8 +84,12 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, e
     1980) in all six dofs: drift_force_near_field_fixed[omega, wave_direction, influenced_dof] of the fixed body and,
     when mass is given, drift_force_near_field of the freely floating body (its rotation completed to second order
     about rotation_centre), per unit wave amplitude squared [N/m^2 (Surge, Sway, Heave), N m/m^2 (Roll, Pitch, Yaw
-    about the rotation centre)]; NaN at omega = 0 and inf. It keeps the flow on the hull (about 2.5 times the
-    solver's memory).
+    about the rotation centre)]; NaN at omega = 0 and inf. hull_velocity, the fluid velocity on the hull it uses:
+    "auto" (the default: "gradient" on a hull without sharp edges solved with the flux self term, "sources"
+    otherwise; the attribute hull_velocity says which) | "gradient" (the boundary condition's normal part and the
+    least-squares tangential gradient of the panels' potentials; the near field within about 0.1 % of the far field
+    from 256 hemisphere panels; docs/theory/panel_method.md "The velocity on the hull") | "sources" (the source
+    distribution's velocity, first order on curved hulls; gradient uses it next to sharp edges too).
 
     mesh: a WAMIT .gdf or Nemoh .dat file [m]; or body: "hemisphere:R", "sphere:R,z_centre",
     "cylinder:R,draft" or "box:L,B,draft" [m] meshed with panels of about panel_size [m]; edge_grading [-] in [0, 1]
@@ -114,7 +118,7 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, e
                                np.atleast_1d(np.asarray(wave_direction, dtype=float)), float(depth), float(rho), float(g),
                                [float(x) for x in rotation_centre], int(threads), str(lid), float(lid_depth), str(symmetry), str(self_term),
                                None if mass is None else float(mass), [float(x) for x in cog],
-                               [] if gyradius is None else [float(x) for x in gyradius], bool(near_field))
+                               [] if gyradius is None else [float(x) for x in gyradius], bool(near_field), str(hull_velocity))
     raw = json.loads(text)
     omega_values = [float("inf") if w is None else w for w in raw["coords"]["omega"]["data"]]
     raw["coords"]["omega"]["data"] = omega_values

@@ -23,7 +23,7 @@ std::string solve_to_json(const std::optional<std::string>& mesh_file, const std
                           double edge_grading, nb::handle omega, nb::handle wave_direction, double depth, double rho, double g,
                           const std::vector<double>& rotation_centre, int threads, const std::string& lid, double lid_depth, const std::string& symmetry,
                           const std::string& self_term, std::optional<double> mass, const std::vector<double>& cog, const std::vector<double>& gyradius,
-                          bool near_field) {
+                          bool near_field, const std::string& hull_velocity) {
   if (mesh_file.has_value() == body.has_value()) throw InvalidArgument("give exactly one of mesh (a .gdf or .dat file) or body (a shape)");
   const bem::Mesh mesh = mesh_file ? bem::read_mesh(*mesh_file) : bem::mesh_shape(*body, panel_size, edge_grading);
   if (rotation_centre.size() != 3) throw InvalidArgument("rotation_centre [m] must have 3 values (x, y, z)");
@@ -35,6 +35,7 @@ std::string solve_to_json(const std::optional<std::string>& mesh_file, const std
   options.symmetry = bem::symmetry_mode_from_string(symmetry);
   options.self_term = bem::self_term_from_string(self_term);
   options.hull_flow = near_field;
+  options.hull_velocity = bem::hull_velocity_from_string(hull_velocity);
   const Environment env{g, rho, depth};
   auto results = bem::solve(mesh, to_vector(omega), to_vector(wave_direction), env, options);
   if (mass) {
@@ -54,7 +55,7 @@ void bind_bem(nb::module_& m) {
   using namespace bind_bem_helpers;
   m.def("_bem_json", &solve_to_json, "mesh"_a.none(), "body"_a.none(), "panel_size"_a, "edge_grading"_a, "omega"_a, "wave_direction"_a, "depth"_a, "rho"_a,
         "g"_a, "rotation_centre"_a, "threads"_a, "lid"_a, "lid_depth"_a, "symmetry"_a, "self_term"_a, "mass"_a.none(), "cog"_a, "gyradius"_a, "near_field"_a,
-        "The panel method's results as xarray's Dataset.to_dict() JSON (use nami.hydro.bem).");
+        "hull_velocity"_a, "The panel method's results as xarray's Dataset.to_dict() JSON (use nami.hydro.bem).");
   m.def(
       "hemisphere_multipole",
       [](double ka, const std::string& mode, int multipoles) {

@@ -13,6 +13,7 @@
 #include "detail/format.hpp"
 #include "detail/rankine.hpp"
 #include "detail/self_term.hpp"
+#include "detail/surface_gradient.hpp"
 #include "detail/symmetric_solve.hpp"
 #include "detail/threads.hpp"
 #include "nami/bem/body_mesh.hpp"
@@ -92,6 +93,22 @@ SelfTerm self_term_from_string(std::string_view text) {
   if (text == "flux") return SelfTerm::flux;
   if (text == "flat") return SelfTerm::flat;
   throw InvalidArgument("self_term must be \"auto\", \"flux\" or \"flat\", got \"" + std::string(text) + "\"");
+}
+
+std::string_view to_string(HullVelocity method) {
+  switch (method) {
+    case HullVelocity::automatic: return "auto";
+    case HullVelocity::gradient: return "gradient";
+    case HullVelocity::sources: return "sources";
+  }
+  return "?";
+}
+
+HullVelocity hull_velocity_from_string(std::string_view text) {
+  if (text == "auto") return HullVelocity::automatic;
+  if (text == "gradient") return HullVelocity::gradient;
+  if (text == "sources") return HullVelocity::sources;
+  throw InvalidArgument("hull_velocity must be \"auto\", \"gradient\" or \"sources\", got \"" + std::string(text) + "\"");
 }
 
 namespace solver {
@@ -249,21 +266,39 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
   const Eigen::MatrixXcd& sigma = solution.sigma;
   const Eigen::MatrixXcd& phi = solution.phi;  // potentials at the hull's centroids, per unit velocity / per psi
 
-  // With hull_flow: the fluid velocity at the hull's centroids (near-field drift), from the velocity integrals'
-  // three components (3 i + d, j), assembled over the whole mesh in a second pass (only when asked for).
+  // With hull_flow: the fluid velocity at the hull's centroids (near-field drift). Its normal part is the boundary
+  // condition V; its tangential part the least-squares gradient of the potential over each panel's neighbours
+  // (detail/surface_gradient.hpp: second order where the principal-value velocity of the sources is first order).
+  // A panel without a stencil takes the sources' velocity: the principal value plus the jump (1/2 + c) sigma n,
+  // from a pass of velocity integrals over its row only.
   const bool hull_flow = options.hull_flow && !limit;
   if (hull_flow) {
-    Eigen::MatrixXcd velocity_integrals(static_cast<Eigen::Index>(3 * nb), static_cast<Eigen::Index>(n));
-    detail::run_in_threads(nb, threads, [&](std::size_t i) {
-      for (std::size_t j = 0; j < n; ++j)
-        velocity_integrals.block<3, 1>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(j)) = factor * panel_integrals(i, j).second;
+    const auto gradients = detail::surface_gradients(mesh.panels);
+    // automatic: the potential's gradient on smooth hulls solved with the flux self term (with the flat term the
+    // potential itself carries the first-order error, and the sources' velocity was measured closer).
+    const bool use_gradient = options.hull_velocity == HullVelocity::gradient ||
+                              (options.hull_velocity == HullVelocity::automatic && !gradients.sharp_edges && result.self_term == SelfTerm::flux);
+    result.hull_velocity_method = use_gradient ? HullVelocity::gradient : HullVelocity::sources;
+    result.hull_velocity = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(3 * nb), sigma.cols());
+    std::vector<std::size_t> from_sources;
+    for (std::size_t i = 0; i < nb; ++i) {
+      const auto row = static_cast<Eigen::Index>(i);
+      const auto& stencil = gradients.panels[i];
+      if (!use_gradient || !stencil.valid()) {
+        from_sources.push_back(i);
+        continue;
+      }
+      auto u = result.hull_velocity.middleRows<3>(3 * row);
+      u = (panels[i].geometry.normal - stencil.normal_part).cast<Complex>() * V.row(row);
+      for (const auto& [j, w] : stencil.terms) u += w.cast<Complex>() * (phi.row(static_cast<Eigen::Index>(j)) - phi.row(row));
+    }
+    detail::run_in_threads(from_sources.size(), threads, [&](std::size_t m) {
+      const std::size_t i = from_sources[m];
+      Eigen::MatrixXcd integrals(3, static_cast<Eigen::Index>(n));
+      for (std::size_t j = 0; j < n; ++j) integrals.col(static_cast<Eigen::Index>(j)) = factor * panel_integrals(i, j).second;
+      result.hull_velocity.middleRows<3>(static_cast<Eigen::Index>(3 * i)) =
+          integrals * sigma + (0.5 + self_correction[i]) * panels[i].geometry.normal.cast<Complex>() * sigma.row(static_cast<Eigen::Index>(i));
     });
-    // grad phi on the fluid side = the principal value plus the jump sigma n / 2, with the self term's c (its
-    // normal part is K sigma = V).
-    result.hull_velocity = velocity_integrals * sigma;
-    for (std::size_t i = 0; i < nb; ++i)
-      result.hull_velocity.middleRows<3>(static_cast<Eigen::Index>(3 * i)) +=
-          (0.5 + self_correction[i]) * panels[i].geometry.normal.cast<Complex>() * sigma.row(static_cast<Eigen::Index>(i));
     result.hull_potential = phi;
     // Diffraction columns per unit wave amplitude, with the incident wave: -(i g / omega) (psi + solved).
     const Complex scale = -I * env.g / omega;

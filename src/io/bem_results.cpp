@@ -144,6 +144,14 @@ std::map<std::string, std::string> attributes(const bem::BemResults& r, const Be
   for (const auto& f : r.frequencies) lid_panels += (lid_panels.empty() ? "" : ", ") + std::to_string(f.lid_panels);
   a["lid_panels_per_omega"] = lid_panels;
   a["self_term"] = r.frequencies.empty() ? std::string(bem::to_string(r.options.self_term)) : std::string(bem::to_string(r.frequencies.front().self_term));
+  if (r.options.hull_flow) {  // the velocity on the hull behind the near-field drift (bem::HullVelocity)
+    a["hull_velocity"] = std::string(bem::to_string(r.options.hull_velocity));
+    for (const auto& f : r.frequencies)  // the method used, at the first frequency with the flow (not omega = 0, inf)
+      if (f.hull_velocity.size() > 0) {
+        a["hull_velocity"] = std::string(bem::to_string(f.hull_velocity_method));
+        break;
+      }
+  }
   for (const auto& [k, v] : extra) a[k] = v;
   return a;
 }

@@ -52,7 +52,7 @@ def test_json_netcdf_and_gdf(tmp_path):
 def test_bad_input_one_line_and_exit_code(tmp_path):
     for args in [[*BASE, "--omega", "-1"], [*BASE, "--omega", "0", "--format", "xml"], ["hydro", "bem", "--omega", "0"],
                  [*BASE, "--omega", "0", "--rotation-centre", "1,2"], [*BASE, "--omega", "0", "--lid", "maybe"], [*BASE, "--omega", "0", "--symmetry", "maybe"],
-                 [*BASE, "--omega", "0", "--edge-grading", "2"]]:
+                 [*BASE, "--omega", "0", "--edge-grading", "2"], [*BASE, "--omega", "1", "--near-field", "--hull-velocity", "pv"]]:
         r = run(*args)
         assert r.returncode == 2, (args, r.stderr)
         assert len(r.stderr.strip().splitlines()) == 1

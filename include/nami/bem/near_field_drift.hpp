@@ -20,7 +20,8 @@
 //   hydrostatic: the second-order change of the hydrostatic force on the body-fixed surface (the exact
 //                rotation x - c -> xi + R (x - c), R = I + [alpha]x + [alpha]x^2 / 2: rotation vector), from the
 //                waterplane integrals: docs/theory/drift_force.md, eqs. (N6)-(N7).
-// The fluid velocity on the hull is the source distribution's (solver.hpp, SolverOptions::hull_flow);
+// The fluid velocity on the hull is the solver's (solver.hpp, SolverOptions::hull_flow and hull_velocity: the
+// potential's tangential gradient on smooth hulls, the source distribution's velocity next to sharp edges);
 // Phi at a waterline segment is the adjacent panel's centroid value extrapolated with that velocity.
 #pragma once
 

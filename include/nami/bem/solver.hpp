@@ -55,6 +55,18 @@ std::string_view to_string(SelfTerm term);
 /// "auto", "flux" or "flat"; throws InvalidArgument naming the value.
 SelfTerm self_term_from_string(std::string_view text);
 
+/// The fluid velocity on the hull with SolverOptions::hull_flow (the near-field drift's): gradient = the boundary
+/// condition's normal part plus the least-squares tangential gradient of the potential at the centroids
+/// (detail/surface_gradient.hpp; second order on smooth hulls, where the sources' velocity is first order);
+/// sources = the principal-value velocity of the source distribution plus its jump; automatic = gradient when the
+/// self term used is flux and the hull has no sharp edge (two panels sharing a vertex with normals more than 45 deg
+/// apart, where the flow is singular), sources otherwise: where the sources' velocity was measured better
+/// (docs/theory/panel_method.md "The velocity on the hull").
+enum class HullVelocity { automatic, gradient, sources };
+std::string_view to_string(HullVelocity method);
+/// "auto", "gradient" or "sources"; throws InvalidArgument naming the value.
+HullVelocity hull_velocity_from_string(std::string_view text);
+
 struct SolverOptions {
   Eigen::Vector3d rotation_centre = Eigen::Vector3d::Zero();  ///< c of the rotations [m], mesh frame
   int threads = 0;                  ///< assembly threads [-]; 0: all hardware threads
@@ -69,8 +81,10 @@ struct SolverOptions {
   double near_radius = 4.0;         ///< exact 1/r integrals within this many panel radii [-]
   double far_radius = 10.0;         ///< one-point 1/r beyond this many panel radii [-] (2 x 2 Gauss between)
   /// Keep the flow on the hull (FrequencyResult::hull_potential, hull_velocity) for the near-field drift
-  /// (near_field_drift.hpp); costs three more n x n complex matrices during assembly.
+  /// (near_field_drift.hpp); with HullVelocity::sources it costs one more pass of velocity integrals (three
+  /// complex numbers per hull panel and panel), with gradient only the panels next to sharp edges take it.
   bool hull_flow = false;
+  HullVelocity hull_velocity = HullVelocity::automatic;
 
   /// True when valid; otherwise false with the reason (naming the option, its unit and its value) in *why.
   bool IsValid(std::string* why) const;
@@ -105,6 +119,7 @@ struct FrequencyResult {
   bool lid_used = false;
   std::size_t lid_panels = 0;
   SelfTerm self_term = SelfTerm::flat;  ///< the self term used (flux or flat)
+  HullVelocity hull_velocity_method = HullVelocity::sources;  ///< with hull_flow: the velocity used (gradient or sources)
   bool symmetry_x = false;  ///< solved on the plane of symmetry x = 0
   bool symmetry_y = false;  ///< solved on the plane of symmetry y = 0
 };

@@ -122,15 +122,52 @@ TEST(NearFieldDrift, FixedHemisphereNearFieldTendsToTheFarFieldInAllDofs) {
     const auto r = solve(mesh, std::vector<double>{omega}, std::vector<double>{beta}, deep, o);
     const auto& f = r.frequencies[0];
     const double surge = f.drift_force_near_field_fixed(0, 0);
-    // Measured: near/far - 1 = -0.39 % (64 panels), +1.60 % (256), +1.35 % (1024), +1.06 % (2116 panels): with the
-    // flux self term the far field converges at second order (4686, 4714, 4719 N/m^2) and the near field's velocity-
-    // squared and waterline terms at first order (docs/verification.md "The self term"); bounds: measured plus a tenth.
-    EXPECT_TRUE(near_relative(surge, f.drift_force_fixed(0, 0), level == 1 ? 0.0044 : 0.0176));
+    // Measured near/far - 1 with the hull velocity from the potential's gradient (HullVelocity::automatic here):
+    // +0.47 % (64 panels), -0.093 % (256), -0.138 % (576), -0.114 % (1024), -0.068 % (2304); with the sources' velocity
+    // it was -0.39, +1.60, +1.56, +1.35, +1.02 % (first order: docs/verification.md "The velocity on the hull").
+    // Bounds: measured plus a tenth.
+    EXPECT_EQ(f.hull_velocity_method, HullVelocity::gradient);
+    EXPECT_TRUE(near_relative(surge, f.drift_force_fixed(0, 0), level == 1 ? 0.0052 : 0.00102));
     // head seas on an axisymmetric body: no sway, roll or yaw; the far-field yaw is zero too
     EXPECT_LT(std::abs(f.drift_force_near_field_fixed(0, 1)), 1e-6 * surge);
     EXPECT_LT(std::abs(f.drift_force_near_field_fixed(0, 3)), 1e-6 * surge);
     EXPECT_LT(std::abs(f.drift_force_near_field_fixed(0, 5)), 1e-6 * surge);
   }
+}
+
+// The two hull velocities on the fixed hemisphere at 256 panels (K a = 1, head seas): the potential's gradient brings
+// the near field to the far field 17 times closer than the sources' velocity (-0.093 % against +1.60 %), and
+// automatic picks it only where it was measured better: smooth hull and flux self term (not with the flat term, whose
+// potential has the first-order error: -2.87 % against -1.04 %; not on the cylinder's sharp bottom edge).
+TEST(NearFieldDrift, HullVelocityFromThePotentialsGradientOnSmoothHulls) {
+  const double omega = std::sqrt(deep.g);
+  const auto mesh = mesh_hemisphere(1.0, 8, 32);
+  auto departure = [&](HullVelocity method, SelfTerm term, HullVelocity* used) {
+    SolverOptions o;
+    o.hull_flow = true;
+    o.lid = LidMode::off;
+    o.hull_velocity = method;
+    o.self_term = term;
+    const auto r = solve(mesh, std::vector<double>{omega}, std::vector<double>{0.0}, deep, o);
+    const auto& f = r.frequencies[0];
+    if (used) *used = f.hull_velocity_method;
+    return f.drift_force_near_field_fixed(0, 0) / f.drift_force_fixed(0, 0) - 1;
+  };
+  HullVelocity used = HullVelocity::automatic;
+  const double gradient = departure(HullVelocity::gradient, SelfTerm::flux, &used);
+  EXPECT_EQ(used, HullVelocity::gradient);
+  const double sources = departure(HullVelocity::sources, SelfTerm::flux, &used);
+  EXPECT_EQ(used, HullVelocity::sources);
+  EXPECT_LT(std::abs(gradient), 0.00102);
+  EXPECT_LT(std::abs(gradient), 0.1 * std::abs(sources)) << gradient << " vs " << sources;
+  (void)departure(HullVelocity::automatic, SelfTerm::flat, &used);
+  EXPECT_EQ(used, HullVelocity::sources);
+  SolverOptions o;
+  o.hull_flow = true;
+  const auto cylinder = solve(mesh_vertical_cylinder(1.0, 1.0, 2, 3, 16), std::vector<double>{omega}, std::vector<double>{0.0}, deep, o);
+  EXPECT_EQ(cylinder.frequencies[0].hull_velocity_method, HullVelocity::sources);
+  EXPECT_EQ(hull_velocity_from_string("gradient"), HullVelocity::gradient);
+  EXPECT_THROW((void)hull_velocity_from_string("pv"), InvalidArgument);
 }
 
 // A field Phi given on the hull (its velocity, and the first-order force -i omega rho integral Phi N dS from it), no
@@ -231,8 +268,11 @@ RigidBody floating_hemisphere(const Mesh& mesh) {
 
 // The freely floating hemisphere (a = 1 m, G 0.3 m below the waterplane, gyradii 0.71, 0.71, 0.77 m), K a = 2, no
 // lid: near field (add_raos fills drift_force_near_field) against the far field of the same RAOs; sway in beam seas is
-// surge in head seas turned. Measured near/far - 1: -16.5 % (64 panels), -5.1 % (256), -1.3 % (1024), -0.57 % (2304;
-// docs/verification.md, where K a = 1, near the heave resonance, converges more slowly). Bounds: measured plus a tenth.
+// surge in head seas turned. Measured near/far - 1 (flux self term, hull velocity from the potential's gradient):
+// +2.47 % (64 panels), +1.73 % (256), +0.80 % (576), +0.42 % (1024), +0.17 % (2304); with the sources' velocity -7.87,
+// +0.03, +1.34, +1.54, +1.40 % (through zero, then level); with the flat self term and the sources' velocity (before
+// both) -16.5, -5.1, -2.3, -1.3, -0.57 % (docs/verification.md "The velocity on the hull"). Bounds: measured plus a
+// tenth.
 TEST(NearFieldDrift, FloatingHemisphereNearFieldTendsToTheFarField) {
   const double omega = std::sqrt(2.0 * deep.g);
   double previous = 1.0;
@@ -247,7 +287,7 @@ TEST(NearFieldDrift, FloatingHemisphereNearFieldTendsToTheFarField) {
     const auto& f = r.frequencies[0];
     ASSERT_EQ(f.drift_force_near_field.rows(), 2);
     const double surge = f.drift_force_near_field(0, 0), departure = std::abs(surge / f.drift_force(0, 0) - 1);
-    EXPECT_LT(departure, level == 1 ? 0.182 : 0.057) << surge << " vs " << f.drift_force(0, 0);
+    EXPECT_LT(departure, level == 1 ? 0.0272 : 0.0190) << surge << " vs " << f.drift_force(0, 0);
     EXPECT_LT(departure, previous);
     previous = departure;
     EXPECT_TRUE(near_relative(f.drift_force_near_field(1, 1), surge, 1e-6));
