@@ -283,7 +283,7 @@ void add_hydro_bem_command(CLI::App& hydro, std::vector<Command>& commands) {
                   "the fluid velocity on the hull behind --near-field: auto (gradient on a hull without sharp edges solved with "
                   "the flux self term, sources otherwise; the output's hull_velocity attribute says which) | gradient (the "
                   "boundary condition's normal part and the least-squares tangential gradient of the panels' potentials: "
-                  "brings the near field to the far field at about 0.1 % from 256 hemisphere panels) | sources (the source "
+                  "brings the near field within 0.14 % of the far field from 256 hemisphere panels) | sources (the source "
                   "distribution's velocity, first order on curved hulls; also used next to sharp edges by gradient)")
       ->capture_default_str();
   app->add_option("--format", o->format,

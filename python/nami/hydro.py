@@ -87,7 +87,7 @@ def bem(omega, wave_direction=(0.0,), *, mesh=None, body=None, panel_size=0.0, e
     about the rotation centre)]; NaN at omega = 0 and inf. hull_velocity, the fluid velocity on the hull it uses:
     "auto" (the default: "gradient" on a hull without sharp edges solved with the flux self term, "sources"
     otherwise; the attribute hull_velocity says which) | "gradient" (the boundary condition's normal part and the
-    least-squares tangential gradient of the panels' potentials; the near field within about 0.1 % of the far field
+    least-squares tangential gradient of the panels' potentials; the near field within 0.14 % of the far field
     from 256 hemisphere panels; docs/theory/panel_method.md "The velocity on the hull") | "sources" (the source
     distribution's velocity, first order on curved hulls; gradient uses it next to sharp edges too).
 

@@ -268,7 +268,7 @@ FrequencyResult solve_frequency(const Mesh& mesh, const GreenFunction& green, st
 
   // With hull_flow: the fluid velocity at the hull's centroids (near-field drift). Its normal part is the boundary
   // condition V; its tangential part the least-squares gradient of the potential over each panel's neighbours
-  // (detail/surface_gradient.hpp: second order where the principal-value velocity of the sources is first order).
+  // (detail/surface_gradient.hpp; on curved hulls the sources' principal-value velocity has a first-order error).
   // A panel without a stencil takes the sources' velocity: the principal value plus the jump (1/2 + c) sigma n,
   // from a pass of velocity integrals over its row only.
   const bool hull_flow = options.hull_flow && !limit;

@@ -57,7 +57,9 @@ SelfTerm self_term_from_string(std::string_view text);
 
 /// The fluid velocity on the hull with SolverOptions::hull_flow (the near-field drift's): gradient = the boundary
 /// condition's normal part plus the least-squares tangential gradient of the potential at the centroids
-/// (detail/surface_gradient.hpp; second order on smooth hulls, where the sources' velocity is first order);
+/// (detail/surface_gradient.hpp; exact for a linear potential on any hull, where the sources' velocity has a
+/// first-order error on curved hulls: the hemisphere's near-field drift within 0.14 % of the far field from 256
+/// panels, against 1.0-1.6 %);
 /// sources = the principal-value velocity of the source distribution plus its jump; automatic = gradient when the
 /// self term used is flux and the hull has no sharp edge (two panels sharing a vertex with normals more than 45 deg
 /// apart, where the flow is singular), sources otherwise: where the sources' velocity was measured better

@@ -3,9 +3,9 @@
 //
 // Why: the velocity of the source distribution evaluated at a centroid (the principal-value integral of
 // grad G) carries a first-order error in the panel size on curved hulls, as the flat self term did
-// (detail/self_term.hpp), and that error made the near-field drift converge at first order. The potential at
-// the centroids converges at second order, and on a symmetric stencil so does its least-squares gradient
-// (docs/theory/panel_method.md "The velocity on the hull").
+// (detail/self_term.hpp), and that error made the near-field drift converge at first order. With the flux self
+// term the potential at the centroids converges at second order; its least-squares gradient, given the normal
+// derivative, is exact for a linear potential on any hull (docs/theory/panel_method.md "The velocity on the hull").
 #pragma once
 
 #include <Eigen/Core>
