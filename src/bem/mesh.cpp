@@ -165,7 +165,7 @@ void check_mesh(const Mesh& mesh, double tolerance, double area_tolerance) {
                                       mesh.name.empty() ? "" : " '" + mesh.name + "'", mesh.hydrostatics().volume));
   // A panel whose edges run the same way as its neighbours' (a shared edge is traversed in opposite
   // directions by two consistently oriented panels) has its normal flipped; name the one with most such edges.
-  const double vertex_tolerance = 1e-6 * length;
+  const double vertex_tolerance = detail::vertex_tolerance(mean_area);
   using Key = detail::VertexKey;
   std::map<std::pair<Key, Key>, std::size_t> directed;
   std::vector<int> conflicts(mesh.panels.size(), 0);

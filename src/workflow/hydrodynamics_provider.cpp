@@ -227,6 +227,13 @@ bem::Mesh case_mesh(const Case& c, double panel_size, std::optional<double> edge
   return mesh;
 }
 
+namespace {
+// G in the mesh frame from a hydrostatic report already computed: (xg, yg, KG - draft).
+Eigen::Vector3d centre_of_gravity(const hydro::HydrostaticReport& report) {
+  return {report.stability.xg, report.stability.yg, report.stability.kg - report.draft};
+}
+}  // namespace
+
 bem::SolverOptions case_solver_options(const Case& c) {
   bem::SolverOptions options;
   options.lid = bem::lid_mode_from_string(c.hydrodynamics.lid);
@@ -237,8 +244,7 @@ bem::SolverOptions case_solver_options(const Case& c) {
 }
 
 Eigen::Vector3d case_centre_of_gravity(const Case& c) {
-  const auto report = hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance);
-  return {report.stability.xg, report.stability.yg, report.stability.kg - report.draft};
+  return centre_of_gravity(hydro::hydrostatic_report(c.structure, c.environment, c.weight_tolerance));
 }
 
 std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c) {
@@ -249,7 +255,7 @@ std::optional<bem::RigidBody> case_rigid_body_if_known(const Case& c) {
   if (!roll || !pitch) return std::nullopt;
   bem::RigidBody body;
   body.mass = s.mass;
-  body.centre_of_gravity = case_centre_of_gravity(c);
+  body.centre_of_gravity = centre_of_gravity(report);  // the report above, not computed again
   body.inertia.diagonal() << *roll, *pitch, *roll + *pitch;
   if (c.mooring) body.mooring_stiffness(0, 0) = body.mooring_stiffness(1, 1) = c.mooring->stiffness;
   return body;

@@ -49,7 +49,7 @@ bool has_sharp_concave_edge(std::span<const Panel> hull, double angle) {
   }
   // The panel along each directed edge; its neighbour runs the same edge the other way (check_mesh's convention
   // and tolerance).
-  const double tolerance = 1e-6 * std::sqrt(mean_area);
+  const double tolerance = vertex_tolerance(mean_area);
   std::map<std::pair<VertexKey, VertexKey>, std::size_t> along;
   for (std::size_t i = 0; i < hull.size(); ++i)
     for (int k = 0; k < hull[i].vertex_count; ++k)

@@ -21,7 +21,7 @@ SurfaceGradients surface_gradients(const std::vector<Panel>& hull) {
     mean_area += geometry.back().area;
   }
   mean_area /= static_cast<double>(hull.size());
-  const double tolerance = 1e-6 * std::sqrt(mean_area);  // check_mesh's (mesh.cpp)
+  const double tolerance = vertex_tolerance(mean_area);
   std::map<VertexKey, std::vector<std::size_t>> at_vertex;
   for (std::size_t i = 0; i < hull.size(); ++i)
     for (int k = 0; k < hull[i].vertex_count; ++k) at_vertex[vertex_key(hull[i].vertices[static_cast<std::size_t>(k)], tolerance)].push_back(i);
